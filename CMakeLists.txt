@@ -1,0 +1,53 @@
+cmake_minimum_required(VERSION 3.25)
+project(floatsweep VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+add_compile_options(-Wall -Wextra)
+
+option(FLOATSWEEP_BUILD_TESTS "Build the test suite" ON)
+option(FLOATSWEEP_BUILD_BENCH "Build the benchmarks" ON)
+
+# --- Dependencies: Debian packages only (scripts/setup installs them) -------------------------
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(HDF5 REQUIRED COMPONENTS C HL)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+
+# FFTW ships neither CMake nor a usable config on Debian 12: find it by hand.
+find_path(FFTW_INCLUDE_DIR fftw3.h REQUIRED)
+find_library(FFTW_LIBRARY fftw3 REQUIRED)
+add_library(fftw3_dep INTERFACE)
+target_include_directories(fftw3_dep INTERFACE ${FFTW_INCLUDE_DIR})
+target_link_libraries(fftw3_dep INTERFACE ${FFTW_LIBRARY})
+
+# SuiteSparse 5.12 on Debian 12 has no CMake or pkg-config files.
+find_path(SUITESPARSE_INCLUDE_DIR umfpack.h PATH_SUFFIXES suitesparse REQUIRED)
+find_library(UMFPACK_LIBRARY umfpack REQUIRED)
+find_library(AMD_LIBRARY amd REQUIRED)
+find_library(SUITESPARSECONFIG_LIBRARY suitesparseconfig REQUIRED)
+add_library(suitesparse_dep INTERFACE)
+target_include_directories(suitesparse_dep INTERFACE ${SUITESPARSE_INCLUDE_DIR})
+target_link_libraries(suitesparse_dep INTERFACE ${UMFPACK_LIBRARY} ${AMD_LIBRARY}
+                      ${SUITESPARSECONFIG_LIBRARY})
+
+add_library(hdf5_dep INTERFACE)
+target_include_directories(hdf5_dep INTERFACE ${HDF5_INCLUDE_DIRS})
+target_link_libraries(hdf5_dep INTERFACE ${HDF5_C_LIBRARIES} ${HDF5_HL_LIBRARIES})
+target_compile_definitions(hdf5_dep INTERFACE ${HDF5_DEFINITIONS})
+
+# --- The product -------------------------------------------------------------------------------
+add_subdirectory(engine)
+add_subdirectory(io)
+add_subdirectory(scheduler)
+
+if(FLOATSWEEP_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

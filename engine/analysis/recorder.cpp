@@ -1,0 +1,40 @@
+#include "engine/analysis/recorder.hpp"
+
+namespace floatsweep::engine::analysis {
+
+Recorder::Recorder(const system::System& sys)
+    : sys_(sys), motion_(sys.bodies().size()), tension_(sys.springs().size()) {}
+
+void Recorder::record(double t_s, const core::VecX& q, const core::VecX& v) {
+  time_s_.push_back(t_s);
+  for (std::size_t b = 0; b < sys_.bodies().size(); ++b) {
+    const int off = sys_.bodies()[b]->offset();
+    for (int k = 0; k < 6; ++k) motion_[b].push_back(q(off + k));
+  }
+  for (std::size_t s = 0; s < sys_.springs().size(); ++s) {
+    tension_[s].push_back(sys_.springs()[s]->tension(q, v));
+  }
+}
+
+std::vector<core::Dataset> Recorder::datasets() const {
+  std::vector<core::Dataset> out;
+  for (std::size_t b = 0; b < sys_.bodies().size(); ++b) {
+    core::Dataset d;
+    d.path = "bodies/" + sys_.bodies()[b]->name() + "/motion";
+    d.column_names = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
+    d.column_units = {"m", "m", "m", "rad", "rad", "rad"};
+    d.values = motion_[b];
+    out.push_back(std::move(d));
+  }
+  for (std::size_t s = 0; s < sys_.springs().size(); ++s) {
+    core::Dataset d;
+    d.path = "connections/" + sys_.springs()[s]->name() + "/tension";
+    d.column_names = {"tension"};
+    d.column_units = {"N"};
+    d.values = tension_[s];
+    out.push_back(std::move(d));
+  }
+  return out;
+}
+
+}  // namespace floatsweep::engine::analysis

@@ -1,0 +1,29 @@
+#pragma once
+// Records the output channels of a run at the output interval: each body's motion
+// (x y z in m, roll pitch yaw in rad) and each connection's tension (N).
+
+#include <vector>
+
+#include "engine/core/results.hpp"
+#include "engine/system/system.hpp"
+
+namespace floatsweep::engine::analysis {
+
+class Recorder {
+ public:
+  explicit Recorder(const system::System& sys);
+  void record(double t_s, const core::VecX& q, const core::VecX& v);
+  std::size_t samples() const { return time_s_.size(); }
+  const std::vector<double>& time_s() const { return time_s_; }
+
+  /// The datasets of the contract's layout (bodies/<b>/motion, connections/<c>/tension).
+  std::vector<core::Dataset> datasets() const;
+
+ private:
+  const system::System& sys_;
+  std::vector<double> time_s_;
+  std::vector<std::vector<double>> motion_;   ///< per body, nt x 6 row-major
+  std::vector<std::vector<double>> tension_;  ///< per spring, nt
+};
+
+}  // namespace floatsweep::engine::analysis

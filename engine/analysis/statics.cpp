@@ -1,0 +1,96 @@
+#include "engine/analysis/statics.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "engine/core/errors.hpp"
+#include "engine/solve/dense_solver.hpp"
+#include "engine/time/generalized_alpha.hpp"
+
+namespace floatsweep::engine::analysis {
+namespace {
+
+// A row of K smaller than this fraction of the largest diagonal of its kind carries no
+// restoring at all (exact zeros in practice).
+constexpr double kNeutralRow = 1e-14;
+
+struct Evaluation {
+  system::Assembly assembly;
+  double residual = 0.0;
+  int worst = 0;
+};
+
+void evaluate(const system::System& sys, const core::VecX& q, const std::vector<bool>& held,
+              bool tangent, Evaluation& e) {
+  const core::VecX zero = core::VecX::Zero(sys.size());
+  e.assembly.reset(tangent);
+  sys.assemble({q, zero, zero, 0.0, 0.0, true}, e.assembly);
+  e.residual = time::scaled_residual(e.assembly, held, &e.worst);
+}
+
+}  // namespace
+
+StaticResult solve_statics(const system::System& sys, const core::VecX& q_start,
+                           StaticOptions options) {
+  StaticResult out;
+  core::VecX q = q_start;
+  std::vector<bool> held = sys.fixed();
+  Evaluation e{system::Assembly(sys.size())};
+  evaluate(sys, q, held, true, e);
+
+  // Neutral coordinates: nothing restores them at the start.
+  const double kmax = e.assembly.K.cwiseAbs().maxCoeff();
+  for (int i = 0; i < sys.size(); ++i) {
+    if (held[static_cast<std::size_t>(i)]) continue;
+    if (e.assembly.K.row(i).cwiseAbs().maxCoeff() <= kNeutralRow * kmax &&
+        e.assembly.K.col(i).cwiseAbs().maxCoeff() <= kNeutralRow * kmax) {
+      if (std::abs(e.assembly.residual(i)) > options.tolerance * (e.assembly.scale(i) + 1.0)) {
+        std::ostringstream d;
+        d << "a mean load of " << -e.assembly.residual(i)
+          << " (N or N m) with nothing to restore it: the body drifts away; add stiffness or a "
+             "mooring, or fix the DOF";
+        throw core::NumericalError(0.0, sys.dof_name(i), d.str());
+      }
+      held[static_cast<std::size_t>(i)] = true;
+      out.neutral.push_back(sys.dof_name(i));
+    }
+  }
+  evaluate(sys, q, held, true, e);
+
+  solve::DenseSolver solver;
+  for (int it = 0; it < options.max_iterations; ++it) {
+    if (e.residual <= options.tolerance) {
+      out.q = q;
+      out.iterations = it;
+      out.scaled_residual = e.residual;
+      return out;
+    }
+    if (auto bad = solver.factor(e.assembly.K, held)) {
+      throw core::NumericalError(0.0, sys.dof_name(*bad),
+                                 "static equilibrium: the stiffness matrix is singular here "
+                                 "(no restoring in this coordinate)");
+    }
+    const core::VecX dq = solver.solve(e.assembly.residual);
+    // Backtracking line search on the scaled residual: far from equilibrium (a slack hawser,
+    // large yaw) a full step can overshoot.
+    const double r0 = e.residual;
+    double step = 1.0;
+    core::VecX trial = q - dq;
+    evaluate(sys, trial, held, true, e);
+    for (int ls = 0; ls < 12 && !(e.residual < r0); ++ls) {
+      step *= 0.5;
+      trial = q - step * dq;
+      evaluate(sys, trial, held, true, e);
+    }
+    q = trial;
+    if (!std::isfinite(e.residual)) {
+      throw core::NumericalError(0.0, sys.dof_name(e.worst), "static equilibrium: not finite");
+    }
+  }
+  std::ostringstream d;
+  d << "static equilibrium: Newton did not converge in " << options.max_iterations
+    << " iterations (scaled residual " << e.residual << ")";
+  throw core::NumericalError(0.0, sys.dof_name(e.worst), d.str());
+}
+
+}  // namespace floatsweep::engine::analysis

@@ -1,0 +1,30 @@
+#pragma once
+// Static equilibrium of the whole system under the mean loads: Newton on R(q, 0, 0) = 0 with
+// a backtracking line search. A coordinate with no restoring at all (a free yaw) and no load
+// on it is neutral: it stays where the case put it, and the result says so.
+
+#include <string>
+#include <vector>
+
+#include "engine/system/system.hpp"
+
+namespace floatsweep::engine::analysis {
+
+struct StaticOptions {
+  double tolerance = 1e-10;  ///< scaled residual (see time/generalized_alpha.hpp)
+  int max_iterations = 200;
+};
+
+struct StaticResult {
+  core::VecX q;                      ///< equilibrium coordinates (m, rad)
+  int iterations = 0;
+  double scaled_residual = 0.0;
+  std::vector<std::string> neutral;  ///< coordinates held because nothing restores them
+};
+
+/// Throws core::NumericalError (time 0, the coordinate) when there is no equilibrium: an
+/// unbalanced load on a coordinate without restoring, or no convergence.
+StaticResult solve_statics(const system::System& sys, const core::VecX& q_start,
+                           StaticOptions options = {});
+
+}  // namespace floatsweep::engine::analysis

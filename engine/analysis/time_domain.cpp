@@ -1,0 +1,57 @@
+#include "engine/analysis/time_domain.hpp"
+
+#include <cmath>
+
+#include "engine/time/generalized_alpha.hpp"
+
+namespace floatsweep::engine::analysis {
+
+TimeDomainResult run_time_domain(const system::System& sys, const model::Analysis& analysis,
+                                 const core::VecX& q_start, Recorder& recorder,
+                                 const Progress& progress) {
+  TimeDomainResult out;
+  const double h = analysis.time_step_s;
+  const long n_steps = std::lround(analysis.duration_s / h);
+  const long every =
+      std::max(1L, analysis.output_interval_s > 0.0 ? std::lround(analysis.output_interval_s / h)
+                                                    : 1L);
+  time::StepperOptions opts;
+  opts.rho_infinity = analysis.rho_infinity;
+  opts.tolerance = analysis.newton_tolerance;
+  opts.max_iterations = analysis.newton_max_iterations;
+  opts.ramp_s = analysis.ramp_s;
+  time::GeneralizedAlpha stepper(sys, opts);
+
+  time::Kinematics s;
+  s.q = q_start;
+  s.v = core::VecX::Zero(sys.size());
+  s.t_s = 0.0;
+  try {
+    s.a = stepper.initial_acceleration(s.q, s.v, 0.0);
+    recorder.record(0.0, s.q, s.v);
+    for (long n = 1; n <= n_steps; ++n) {
+      stepper.step(s, h);
+      s.t_s = static_cast<double>(n) * h;  // no drift of the clock over millions of steps
+      ++out.steps;
+      if (n % every == 0) recorder.record(s.t_s, s.q, s.v);
+      if (progress && n % 256 == 0) progress(s.t_s, analysis.duration_s);
+    }
+  } catch (const core::NumericalError& e) {
+    out.failure = e;
+  }
+  out.newton_iterations = stepper.total_iterations();
+  if (progress) progress(s.t_s, analysis.duration_s);
+  return out;
+}
+
+core::VecX decay_start(const model::Case& c, const core::VecX& q_equilibrium) {
+  core::VecX q = q_equilibrium;
+  for (std::size_t i = 0; i < c.bodies.size(); ++i) {
+    if (c.bodies[i].name == c.analysis.decay_body) {
+      q(6 * static_cast<Eigen::Index>(i) + c.analysis.decay_dof) += c.analysis.decay_offset;
+    }
+  }
+  return q;
+}
+
+}  // namespace floatsweep::engine::analysis

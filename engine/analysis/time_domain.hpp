@@ -1,0 +1,34 @@
+#pragma once
+// The time-domain analyses: `dynamic` (from the static equilibrium, at rest, loads ramped in)
+// and `decay` (from the equilibrium with one DOF of one body offset, at rest).
+
+#include <functional>
+#include <optional>
+
+#include "engine/analysis/recorder.hpp"
+#include "engine/core/errors.hpp"
+#include "engine/model/model.hpp"
+#include "engine/system/system.hpp"
+
+namespace floatsweep::engine::analysis {
+
+/// Called now and then with the simulated time and the end time (s).
+using Progress = std::function<void(double t_s, double t_end_s)>;
+
+struct TimeDomainResult {
+  std::optional<core::NumericalError> failure;  ///< set when the run stopped early
+  long steps = 0;
+  long newton_iterations = 0;
+};
+
+/// Integrates from q_start (at rest) to analysis.duration_s, recording every output_interval.
+/// A numerical failure ends the run: what was recorded up to it is kept, and `failure` says
+/// when and where.
+TimeDomainResult run_time_domain(const system::System& sys, const model::Analysis& analysis,
+                                 const core::VecX& q_start, Recorder& recorder,
+                                 const Progress& progress = {});
+
+/// The decay start: the equilibrium with one coordinate moved by the case's offset.
+core::VecX decay_start(const model::Case& c, const core::VecX& q_equilibrium);
+
+}  // namespace floatsweep::engine::analysis

@@ -1,0 +1,113 @@
+#include "engine/bodies/body_component.hpp"
+
+#include "engine/bodies/kinematics.hpp"
+#include "engine/bodies/rigid_body.hpp"
+
+namespace floatsweep::engine::bodies {
+namespace {
+
+core::Vec6 segment6(const core::VecX& x, int offset) { return x.segment<6>(offset); }
+
+// Relative step for the finite-difference tangents of the (small) velocity- and
+// angle-dependent inertial terms; the residual itself is exact.
+constexpr double kFdStep = 1e-7;
+
+}  // namespace
+
+BodyComponent::BodyComponent(const model::Body& body, const model::Environment& env, int offset,
+                             double duration_s)
+    : name_(body.name),
+      offset_(offset),
+      q0_(body.position),
+      mass_body_(rigid_body_mass_matrix(body.mass_kg, body.cog_m, body.inertia_cog_kg_m2) +
+                 body.added_mass),
+      cog_m_(body.cog_m),
+      weight_n_(body.mass_kg * env.gravity_m_s2),
+      buoyancy_n_(body.displaced_volume_m3
+                      ? env.water_density_kg_m3 * env.gravity_m_s2 * *body.displaced_volume_m3
+                      : body.mass_kg * env.gravity_m_s2),
+      restoring_(body.stiffness),
+      linear_damping_(body.linear_damping),
+      quadratic_damping_(body.quadratic_damping),
+      has_quadratic_damping_(!body.quadratic_damping.isZero()) {
+  if (body.hydrostatics == model::HydrostaticsSource::matrix) restoring_ += body.hydrostatic_matrix;
+  for (const auto& l : body.loads) loads_.emplace_back(l, duration_s);
+}
+
+void BodyComponent::assemble(const system::State& s, system::Assembly& out) const {
+  if (!s.statics) {
+    add_inertia(s, out);
+    add_damping(s, out);
+  }
+  add_restoring(s, out);
+  add_loads(s, out);
+}
+
+void BodyComponent::add_inertia(const system::State& s, system::Assembly& out) const {
+  const core::Vec6 q = segment6(s.q, offset_), v = segment6(s.v, offset_),
+                   a = segment6(s.a, offset_);
+  const core::Vec6 f = inertial_force(mass_body_, q, v, a);
+  out.add_residual(offset_, f);
+  if (!out.with_tangent()) return;
+  const core::Mat6 j = body_velocity_map(q, v).J;
+  out.M.block<6, 6>(offset_, offset_) += j.transpose() * mass_body_ * j;
+  // Velocity terms (gyroscopic, Jdot qdot) and angle dependence: forward differences.
+  for (int k = 0; k < 6; ++k) {
+    core::Vec6 vp = v;
+    const double h = kFdStep * (1.0 + std::abs(v(k)));
+    vp(k) += h;
+    out.C.block<6, 1>(offset_, offset_ + k) += (inertial_force(mass_body_, q, vp, a) - f) / h;
+  }
+  for (int k = 3; k < 6; ++k) {
+    core::Vec6 qp = q;
+    const double h = kFdStep * (1.0 + std::abs(q(k)));
+    qp(k) += h;
+    out.K.block<6, 1>(offset_, offset_ + k) += (inertial_force(mass_body_, qp, v, a) - f) / h;
+  }
+}
+
+void BodyComponent::add_damping(const system::State& s, system::Assembly& out) const {
+  const core::Vec6 q = segment6(s.q, offset_), v = segment6(s.v, offset_);
+  const core::Mat6 j = body_velocity_map(q, v).J;
+  const core::Vec6 nu = j * v;
+  core::Vec6 f_body = linear_damping_ * nu;
+  core::Mat6 df_dnu = linear_damping_;
+  if (has_quadratic_damping_) {
+    const core::Vec6 abs_nu = nu.cwiseAbs();
+    f_body += quadratic_damping_ * abs_nu.cwiseProduct(nu);
+    df_dnu += quadratic_damping_ * (2.0 * abs_nu).asDiagonal();
+  }
+  out.add_residual(offset_, j.transpose() * f_body);
+  if (out.with_tangent()) out.C.block<6, 6>(offset_, offset_) += j.transpose() * df_dnu * j;
+}
+
+void BodyComponent::add_restoring(const system::State& s, system::Assembly& out) const {
+  const core::Vec6 q = segment6(s.q, offset_);
+  const Pose pose = make_pose(q);
+  // Linear restoring about the initial position.
+  out.add_residual(offset_, restoring_ * (q - q0_));
+  // Weight at the cog (global -z) and buoyancy at the reference point (global +z).
+  const core::Vec3 weight(0.0, 0.0, -weight_n_);
+  const core::Mat36 g_cog = point_jacobian(pose, cog_m_);
+  out.add_residual(offset_, -g_cog.transpose() * weight);
+  // Added on its own so that the convergence yardstick sees both large, cancelling terms.
+  core::Vec6 buoyancy = core::Vec6::Zero();
+  buoyancy(2) = -buoyancy_n_;
+  out.add_residual(offset_, buoyancy);
+  if (out.with_tangent()) {
+    out.K.block<6, 6>(offset_, offset_) += restoring_ - point_hessian(pose, cog_m_, weight);
+  }
+}
+
+void BodyComponent::add_loads(const system::State& s, system::Assembly& out) const {
+  if (loads_.empty()) return;
+  const core::Vec6 load = s.statics ? loads::total_load(loads_, 0.0, 0.0)
+                                    : loads::total_load(loads_, s.t_s, s.ramp);
+  const Pose pose = make_pose(segment6(s.q, offset_));
+  core::Vec6 generalised;
+  generalised.head<3>() = load.head<3>();
+  generalised.tail<3>() = generalised_moment(pose, load.tail<3>());
+  out.add_residual(offset_, -generalised);
+}
+
+}  // namespace floatsweep::engine::bodies

@@ -1,0 +1,261 @@
+#pragma once
+// The Model: an immutable, typed image of one case file (../shared/docs/case-format.md).
+// io/case_reader fills it and does all validation; the engine only reads it.
+// Everything here is SI and angles are RADIANS (the reader converts the file's degrees),
+// except headings, which stay in degrees as the contract reports them (`*_deg`).
+
+#include <Eigen/Dense>
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "engine/core/errors.hpp"
+
+namespace floatsweep::model {
+
+using Vec3 = Eigen::Vector3d;
+using Vec6 = Eigen::Matrix<double, 6, 1>;
+using Mat3 = Eigen::Matrix3d;
+using Mat6 = Eigen::Matrix<double, 6, 6>;
+
+/// Body DOF order everywhere: surge, sway, heave, roll, pitch, yaw.
+inline constexpr std::array<const char*, 6> kDofNames = {"surge", "sway", "heave",
+                                                         "roll",  "pitch", "yaw"};
+
+// ---------------------------------------------------------------- environment
+enum class WaveSpectrum { none, jonswap, pierson_moskowitz, regular };
+
+struct Waves {
+  WaveSpectrum spectrum = WaveSpectrum::none;
+  double hs_m = 0.0;             ///< significant wave height
+  double tp_s = 0.0;             ///< peak period
+  double gamma = 1.0;            ///< JONSWAP peak enhancement (-)
+  double heading_deg = 0.0;      ///< direction of travel, CCW from +x
+  double omega_min_rad_s = 0.0;  ///< discretisation range
+  double omega_max_rad_s = 0.0;
+  int components = 0;
+  std::uint64_t seed = 1;
+  double height_m = 0.0;  ///< regular waves: crest-to-trough height
+  double period_s = 0.0;  ///< regular waves: period
+};
+
+enum class WindSpectrum { none, api, npd, constant };
+
+struct Wind {
+  WindSpectrum spectrum = WindSpectrum::none;
+  double speed_m_s = 0.0;            ///< 1-hour mean speed at reference_height_m
+  double reference_height_m = 10.0;
+  double heading_deg = 0.0;
+  std::uint64_t seed = 1;
+};
+
+struct Seabed {
+  double stiffness_pa_per_m = 3.0e6;  ///< vertical penalty per unit contact area
+  double damping_pa_s_per_m = 3.0e5;
+  double friction = 0.0;  ///< Coulomb coefficient (-)
+};
+
+struct CurrentPoint {
+  double depth_m = 0.0;  ///< below the surface, positive down
+  double speed_m_s = 0.0;
+};
+
+struct Current {
+  double heading_deg = 0.0;
+  std::vector<CurrentPoint> profile;  ///< empty: no current
+};
+
+struct Environment {
+  double water_depth_m = 0.0;
+  double water_density_kg_m3 = 1025.0;
+  double air_density_kg_m3 = 1.225;
+  double gravity_m_s2 = 9.80665;
+  Waves waves;
+  Wind wind;
+  Seabed seabed;
+  Current current;
+};
+
+// ---------------------------------------------------------------- hydrodynamic data
+struct HydroSet {
+  std::string name;
+  std::string wamit_path;     ///< resolved against the case file's folder, no extension
+  double length_scale_m = 1.0;  ///< WAMIT ULEN
+  core::SourceLocation where;
+};
+
+// ---------------------------------------------------------------- bodies
+enum class HullLoadModel { none, table, coefficient };
+
+/// Wind or current load on a hull.
+struct HullLoad {
+  HullLoadModel model = HullLoadModel::none;
+  double frontal_area_m2 = 0.0;
+  double lateral_area_m2 = 0.0;
+  double length_m = 0.0;  ///< Lpp, for current tables and the yaw-moment arm
+  double draft_m = 0.0;   ///< T, for current tables
+  std::string table_path;  ///< resolved; CSV columns angle_deg, cx, cy, cmz
+  double coefficient = 0.0;  ///< `coefficient` model: F = c V^2, N s^2/m^2
+  Vec3 centre_m = Vec3::Zero();  ///< point of action, body axes
+};
+
+enum class AppliedLoadKind { constant, harmonic, time_series };
+
+/// A load at the body's reference point, global axes: N and N·m.
+struct AppliedLoad {
+  AppliedLoadKind kind = AppliedLoadKind::constant;
+  Vec6 value = Vec6::Zero();      ///< constant: the load; harmonic: the amplitude
+  double period_s = 0.0;          ///< harmonic
+  double phase_rad = 0.0;         ///< harmonic: a cos(2 pi t / T + phase)
+  std::vector<double> time_s;     ///< time series, strictly increasing
+  std::vector<Vec6> series;       ///< time series values, one per time
+  std::string source_path;        ///< time series CSV (for messages)
+  core::SourceLocation where;
+};
+
+enum class HydrostaticsSource { none, wamit, matrix };
+
+struct HydroRef {
+  std::string set;  ///< empty: the body has no hydrodynamic data set
+  int body = 1;     ///< 1-based body index within the set
+};
+
+struct Body {
+  std::string name;
+  HydroRef hydro;
+  double mass_kg = 0.0;
+  Vec3 cog_m = Vec3::Zero();  ///< body axes, relative to the reference point
+  Mat3 inertia_cog_kg_m2 = Mat3::Zero();  ///< about the cog, body axes (from radii or matrix)
+  Vec6 position = Vec6::Zero();  ///< initial x y z (m) roll pitch yaw (rad), reference point
+  HydrostaticsSource hydrostatics = HydrostaticsSource::none;
+  Mat6 hydrostatic_matrix = Mat6::Zero();  ///< N/m, N, N·m/rad (when `matrix`)
+  std::optional<double> displaced_volume_m3;
+  Mat6 linear_damping = Mat6::Zero();     ///< body axes, N s/m, N m s/rad ...
+  Mat6 quadratic_damping = Mat6::Zero();  ///< body axes, F_i = -sum_j Bq_ij |v_j| v_j
+  HullLoad wind;
+  HullLoad current;
+  std::array<bool, 6> fixed_dofs{};  ///< true: the DOF stays at its initial value
+  Mat6 added_mass = Mat6::Zero();   ///< constant, body axes, about the reference point
+  Mat6 stiffness = Mat6::Zero();    ///< extra linear stiffness on the generalised coordinates
+  std::vector<AppliedLoad> loads;
+  core::SourceLocation where;
+};
+
+/// Constant added-mass coupling between two bodies (the off-diagonal 6x6 block A_ab;
+/// A_ba is its transpose). A case-file extension: `added_mass_coupling`.
+struct AddedMassCoupling {
+  std::string body_a;
+  std::string body_b;
+  Mat6 matrix = Mat6::Zero();  ///< kg, kg m, kg m^2: force on a from the acceleration of b
+  core::SourceLocation where;
+};
+
+// ---------------------------------------------------------------- lines
+struct LineType {
+  std::string name;
+  double diameter_m = 0.0;
+  double mass_per_length_kg_m = 0.0;
+  std::optional<double> weight_in_water_n_m;
+  double ea_n = 0.0;
+  double ei_n_m2 = 0.0;
+  double cd_normal = 0.0;
+  double cd_tangential = 0.0;
+  double ca_normal = 0.0;
+  double ca_tangential = 0.0;
+  std::optional<double> mbl_n;
+  core::SourceLocation where;
+};
+
+enum class LineEndKind { anchor, body, prescribed };
+
+struct LineEnd {
+  LineEndKind kind = LineEndKind::anchor;
+  Vec3 point_m = Vec3::Zero();  ///< anchor/prescribed: global; body: body axes
+  std::string body;
+  // prescribed motion: harmonic (amplitude, period, phase) or a time series of offsets
+  bool prescribed_harmonic = false;
+  Vec3 amplitude_m = Vec3::Zero();
+  double period_s = 0.0;
+  double phase_rad = 0.0;
+  std::vector<double> time_s;
+  std::vector<Vec3> offsets_m;
+  core::SourceLocation where;
+};
+
+struct Segment {
+  std::string type;
+  double length_m = 0.0;
+  int elements = 0;
+  core::SourceLocation where;
+};
+
+struct Line {
+  std::string name;
+  LineEnd end_a;
+  LineEnd end_b;
+  std::vector<Segment> segments;
+  core::SourceLocation where;
+};
+
+// ---------------------------------------------------------------- connections
+struct ConnectionEnd {
+  bool is_anchor = false;
+  std::string body;             ///< when !is_anchor
+  Vec3 point_m = Vec3::Zero();  ///< body axes on a body, global for an anchor
+};
+
+/// A spring (optionally with a damper) along the line between two points.
+struct Connection {
+  std::string name;
+  ConnectionEnd a;
+  ConnectionEnd b;
+  double stiffness_n_m = 0.0;
+  double unstretched_length_m = 0.0;
+  bool tension_only = true;
+  double damping_n_s_m = 0.0;
+  core::SourceLocation where;
+};
+
+// ---------------------------------------------------------------- analysis
+enum class AnalysisType { statics, decay, dynamic };
+enum class Interaction { none, iteration, combined };
+enum class WaveDrift { none, mean, newman, full_qtf };
+
+struct Analysis {
+  AnalysisType type = AnalysisType::dynamic;
+  double duration_s = 0.0;
+  double time_step_s = 0.0;
+  double ramp_s = 0.0;
+  double output_interval_s = 0.0;  ///< 0: every step
+  Interaction interaction = Interaction::combined;
+  WaveDrift wave_drift = WaveDrift::none;
+  // decay
+  std::string decay_body;
+  int decay_dof = 0;             ///< 0..5
+  double decay_offset = 0.0;     ///< m, or rad for rotations
+  // integrator and Newton (case-file extensions, see docs/usage.md)
+  double rho_infinity = 1.0;     ///< generalised-alpha spectral radius; 1 = trapezoidal
+  double newton_tolerance = 1e-8;  ///< relative residual
+  int newton_max_iterations = 25;
+  core::SourceLocation where;
+};
+
+// ---------------------------------------------------------------- the case
+struct Case {
+  int format_version = 1;
+  std::string name;
+  std::string source_file;  ///< the case file as given
+  std::string source_text;  ///< its text, stored with the results
+  Environment environment;
+  std::vector<HydroSet> hydro;
+  std::vector<Body> bodies;
+  std::vector<AddedMassCoupling> added_mass_coupling;
+  std::vector<LineType> line_types;
+  std::vector<Line> lines;
+  std::vector<Connection> connections;
+  Analysis analysis;
+};
+
+}  // namespace floatsweep::model

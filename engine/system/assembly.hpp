@@ -1,0 +1,56 @@
+#pragma once
+// The Newton system of the whole model. Every component adds its part of the residual
+//   R(q, v, a, t) = inertial + internal forces - applied forces   (N, N m per coordinate)
+// and of the tangents K = dR/dq, C = dR/dv, M = dR/da to the rows and columns of its own
+// unknowns. Dense storage for now (bodies only); the line issue brings the arrow-structured
+// storage behind the same calls.
+
+#include <string>
+
+#include "engine/core/types.hpp"
+
+namespace floatsweep::engine::system {
+
+/// Where the system is evaluated. In statics v and a are zero, inertia and damping vanish,
+/// and loads take their mean values.
+struct State {
+  const core::VecX& q;  ///< generalised coordinates (m, rad)
+  const core::VecX& v;  ///< their rates (m/s, rad/s)
+  const core::VecX& a;  ///< their second derivatives (m/s^2, rad/s^2)
+  double t_s = 0.0;
+  double ramp = 1.0;    ///< 0..1, multiplies the varying part of the loads
+  bool statics = false;
+};
+
+class Assembly {
+ public:
+  explicit Assembly(int n);
+  int size() const { return static_cast<int>(residual.size()); }
+  /// Zeroes everything; with_tangent = false skips the matrices (residual-only evaluations).
+  void reset(bool with_tangent);
+  bool with_tangent() const { return with_tangent_; }
+
+  /// Adds r to the residual rows [offset, offset + r.size()) and |r| to their force scale.
+  template <typename Derived>
+  void add_residual(int offset, const Eigen::MatrixBase<Derived>& r) {
+    residual.segment(offset, r.size()) += r;
+    scale.segment(offset, r.size()) += r.cwiseAbs();
+  }
+
+  core::VecX residual;
+  core::VecX scale;  ///< sum of |contributions| per row: the yardstick for convergence
+  core::MatX K, C, M;
+
+ private:
+  bool with_tangent_ = true;
+};
+
+/// A part of the model that contributes forces: a body, a spring, a line ...
+class Component {
+ public:
+  virtual ~Component() = default;
+  virtual const std::string& name() const = 0;
+  virtual void assemble(const State& s, Assembly& out) const = 0;
+};
+
+}  // namespace floatsweep::engine::system

@@ -1,0 +1,104 @@
+#include <map>
+
+#include "engine/bodies/added_mass_coupling.hpp"
+#include "engine/system/system.hpp"
+
+namespace floatsweep::engine::system {
+namespace {
+
+// The Model may hold what a later part of the engine computes; refuse it clearly rather than
+// run a case without a load the user asked for.
+[[noreturn]] void unsupported(const model::Case& c, core::SourceLocation where,
+                              const std::string& key_path, const std::string& what) {
+  if (where.file.empty()) where.file = c.source_file;
+  if (where.key_path.empty()) where.key_path = key_path;
+  throw core::InputError(where, "a feature this version of FloatSweep runs", what);
+}
+
+void check_supported(const model::Case& c) {
+  const auto& env = c.environment;
+  if (env.waves.spectrum != model::WaveSpectrum::none) {
+    unsupported(c, {}, "environment.waves", "waves (they arrive with the hydrodynamics issue)");
+  }
+  if (env.wind.spectrum != model::WindSpectrum::none) {
+    unsupported(c, {}, "environment.wind", "wind loads (they arrive with the hydrodynamics)");
+  }
+  if (!env.current.profile.empty()) {
+    unsupported(c, {}, "environment.current", "current loads (they arrive with the hydrodynamics)");
+  }
+  if (!c.hydro.empty()) {
+    unsupported(c, c.hydro.front().where, "hydro", "WAMIT data sets (not read yet)");
+  }
+  if (!c.lines.empty()) {
+    unsupported(c, c.lines.front().where, "lines", "mooring lines (the line model is not in yet)");
+  }
+  if (c.analysis.interaction == model::Interaction::iteration) {
+    unsupported(c, c.analysis.where, "analysis.interaction",
+                "interaction: iteration (only none and combined so far)");
+  }
+  if (c.analysis.wave_drift != model::WaveDrift::none) {
+    unsupported(c, c.analysis.where, "analysis.wave_drift", "wave drift forces");
+  }
+  for (std::size_t i = 0; i < c.bodies.size(); ++i) {
+    const auto& b = c.bodies[i];
+    const std::string at = "bodies[" + b.name + "]";
+    if (!b.hydro.set.empty()) unsupported(c, b.where, at + ".hydro", "a hydro data set");
+    if (b.hydrostatics == model::HydrostaticsSource::wamit) {
+      unsupported(c, b.where, at + ".hydrostatics", "hydrostatics: wamit");
+    }
+    if (b.wind.model != model::HullLoadModel::none) {
+      unsupported(c, b.where, at + ".wind", "hull wind loads");
+    }
+    if (b.current.model != model::HullLoadModel::none) {
+      unsupported(c, b.where, at + ".current", "hull current loads");
+    }
+  }
+}
+
+}  // namespace
+
+void System::assemble(const State& s, Assembly& out) const {
+  for (const auto& c : components_) c->assemble(s, out);
+}
+
+System build_system(const model::Case& c) {
+  check_supported(c);
+  System sys;
+  const double duration = c.analysis.type == model::AnalysisType::statics ? 0.0
+                                                                         : c.analysis.duration_s;
+  std::map<std::string, int> offset_of;
+  const int n = 6 * static_cast<int>(c.bodies.size());
+  sys.q0_ = core::VecX::Zero(n);
+  for (std::size_t i = 0; i < c.bodies.size(); ++i) {
+    const auto& b = c.bodies[i];
+    const int offset = 6 * static_cast<int>(i);
+    offset_of[b.name] = offset;
+    for (int k = 0; k < 6; ++k) {
+      sys.dof_names_.push_back("body " + b.name + " " + model::kDofNames[static_cast<std::size_t>(k)]);
+      sys.fixed_.push_back(b.fixed_dofs[static_cast<std::size_t>(k)]);
+    }
+    sys.q0_.segment<6>(offset) = b.position;
+    auto body = std::make_unique<bodies::BodyComponent>(b, c.environment, offset, duration);
+    sys.bodies_.push_back(body.get());
+    sys.components_.push_back(std::move(body));
+  }
+  for (const auto& m : c.added_mass_coupling) {
+    sys.components_.push_back(std::make_unique<bodies::AddedMassCoupling>(
+        "added mass " + m.body_a + "-" + m.body_b, offset_of.at(m.body_a), offset_of.at(m.body_b),
+        m.matrix));
+  }
+  for (const auto& conn : c.connections) {
+    auto end = [&](const model::ConnectionEnd& e) {
+      connections::SpringEnd s;
+      s.point_m = e.point_m;
+      if (!e.is_anchor) s.offset = offset_of.at(e.body);
+      return s;
+    };
+    auto spring = std::make_unique<connections::Spring>(conn, end(conn.a), end(conn.b));
+    sys.springs_.push_back(spring.get());
+    sys.components_.push_back(std::move(spring));
+  }
+  return sys;
+}
+
+}  // namespace floatsweep::engine::system

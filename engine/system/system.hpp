@@ -1,0 +1,46 @@
+#pragma once
+// The assembled model: its unknowns (6 per body for now), which are fixed, and the
+// components that add forces to them. Built once from the Model by build_system().
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "engine/bodies/body_component.hpp"
+#include "engine/connections/spring.hpp"
+#include "engine/model/model.hpp"
+#include "engine/system/assembly.hpp"
+
+namespace floatsweep::engine::system {
+
+class System {
+ public:
+  int size() const { return static_cast<int>(dof_names_.size()); }
+  /// "body fpso surge": what a message calls coordinate i.
+  const std::string& dof_name(int i) const { return dof_names_[static_cast<std::size_t>(i)]; }
+  /// true where the coordinate is held at its initial value.
+  const std::vector<bool>& fixed() const { return fixed_; }
+  /// Initial coordinates (m, rad) as given in the case.
+  const core::VecX& initial_q() const { return q0_; }
+
+  void assemble(const State& s, Assembly& out) const;
+
+  const std::vector<const bodies::BodyComponent*>& bodies() const { return bodies_; }
+  const std::vector<const connections::Spring*>& springs() const { return springs_; }
+
+  /// Builds the system of a case; throws core::InputError for what the Model allows but the
+  /// engine cannot run yet (waves, lines, hydro data sets ...), located at the key.
+  friend System build_system(const model::Case& c);
+
+ private:
+  std::vector<std::string> dof_names_;
+  std::vector<bool> fixed_;
+  core::VecX q0_;
+  std::vector<std::unique_ptr<Component>> components_;
+  std::vector<const bodies::BodyComponent*> bodies_;
+  std::vector<const connections::Spring*> springs_;
+};
+
+System build_system(const model::Case& c);
+
+}  // namespace floatsweep::engine::system

@@ -1,0 +1,100 @@
+#include "engine/time/generalized_alpha.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "engine/core/errors.hpp"
+#include "engine/loads/applied_load.hpp"
+
+namespace floatsweep::engine::time {
+
+AlphaCoefficients AlphaCoefficients::from_rho_infinity(double rho) {
+  AlphaCoefficients c;
+  c.alpha_m = (2.0 * rho - 1.0) / (rho + 1.0);
+  c.alpha_f = rho / (rho + 1.0);
+  c.gamma = 0.5 - c.alpha_m + c.alpha_f;
+  c.beta = 0.25 * (1.0 - c.alpha_m + c.alpha_f) * (1.0 - c.alpha_m + c.alpha_f);
+  return c;
+}
+
+double scaled_residual(const system::Assembly& a, const std::vector<bool>& fixed, int* worst) {
+  // A floor keeps rows where nothing acts (all forces zero) from dividing by zero.
+  const double floor = 1e-12 * a.scale.maxCoeff() + 1e-300;
+  double largest = 0.0;
+  for (int i = 0; i < a.size(); ++i) {
+    if (fixed[static_cast<std::size_t>(i)]) continue;
+    const double r = std::abs(a.residual(i)) / (a.scale(i) + floor);
+    if (!(r <= largest)) {  // also catches NaN
+      largest = r;
+      if (worst) *worst = i;
+      if (std::isnan(r)) return r;
+    }
+  }
+  return largest;
+}
+
+GeneralizedAlpha::GeneralizedAlpha(const system::System& sys, StepperOptions options)
+    : sys_(sys),
+      options_(options),
+      c_(AlphaCoefficients::from_rho_infinity(options.rho_infinity)),
+      assembly_(sys.size()) {}
+
+core::VecX GeneralizedAlpha::initial_acceleration(const core::VecX& q, const core::VecX& v,
+                                                  double t_s) {
+  const core::VecX zero = core::VecX::Zero(sys_.size());
+  assembly_.reset(true);
+  sys_.assemble({q, v, zero, t_s, loads::ramp_factor(t_s, options_.ramp_s), false}, assembly_);
+  if (auto bad = solver_.factor(assembly_.M, sys_.fixed())) {
+    throw core::NumericalError(t_s, sys_.dof_name(*bad), "no mass or inertia in this coordinate");
+  }
+  return solver_.solve(-assembly_.residual);
+}
+
+int GeneralizedAlpha::step(Kinematics& s, double h) {
+  const double am = c_.alpha_m, af = c_.alpha_f, beta = c_.beta, gamma = c_.gamma;
+  const core::VecX q_n = s.q, v_n = s.v, a_n = s.a;
+  const double t_f = s.t_s + (1.0 - af) * h;
+  const double ramp = loads::ramp_factor(t_f, options_.ramp_s);
+  // Predictor: constant acceleration.
+  core::VecX q = q_n + h * v_n + 0.5 * h * h * a_n;
+  core::VecX v(q.size()), a(q.size());
+  const double dv_dq = gamma / (beta * h), da_dq = 1.0 / (beta * h * h);
+  double residual = 0.0;
+  int worst = 0;
+  for (int it = 0; it <= options_.max_iterations; ++it) {
+    a = da_dq * (q - q_n - h * v_n) - (0.5 / beta - 1.0) * a_n;
+    v = v_n + h * ((1.0 - gamma) * a_n + gamma * a);
+    const core::VecX q_f = (1.0 - af) * q + af * q_n;
+    const core::VecX v_f = (1.0 - af) * v + af * v_n;
+    const core::VecX a_m = (1.0 - am) * a + am * a_n;
+    assembly_.reset(true);
+    sys_.assemble({q_f, v_f, a_m, t_f, ramp, false}, assembly_);
+    residual = scaled_residual(assembly_, sys_.fixed(), &worst);
+    if (!std::isfinite(residual)) {
+      throw core::NumericalError(s.t_s + h, sys_.dof_name(worst),
+                                 "the state is no longer finite (NaN or infinity)");
+    }
+    if (residual <= options_.tolerance) {
+      s.q = q;
+      s.v = v;
+      s.a = a;
+      s.t_s += h;
+      total_iterations_ += it;
+      return it;
+    }
+    if (it == options_.max_iterations) break;
+    const core::MatX tangent = (1.0 - am) * da_dq * assembly_.M +
+                               (1.0 - af) * dv_dq * assembly_.C + (1.0 - af) * assembly_.K;
+    if (auto bad = solver_.factor(tangent, sys_.fixed())) {
+      throw core::NumericalError(s.t_s + h, sys_.dof_name(*bad), "singular Newton matrix");
+    }
+    q -= solver_.solve(assembly_.residual);
+  }
+  std::ostringstream detail;
+  detail << "Newton did not converge in " << options_.max_iterations
+         << " iterations (scaled residual " << residual << ", tolerance " << options_.tolerance
+         << ")";
+  throw core::NumericalError(s.t_s + h, sys_.dof_name(worst), detail.str());
+}
+
+}  // namespace floatsweep::engine::time

@@ -1,0 +1,69 @@
+#pragma once
+// Generalised-alpha time integration (Chung & Hulbert 1993, J. Appl. Mech. 60:371) of
+//   R(q, v, a, t) = 0   with R = inertial + internal - applied forces,
+// enforced at the intermediate point
+//   R(q_{n+1-af}, v_{n+1-af}, a_{n+1-am}, t_{n+1-af}) = 0,  x_{n+1-a} = (1-a) x_{n+1} + a x_n,
+// with Newmark's relations for v_{n+1}, a_{n+1} and, from the spectral radius at infinite
+// frequency rho_inf in [0, 1]:
+//   am = (2 rho - 1)/(rho + 1), af = rho/(rho + 1), gamma = 1/2 - am + af, beta = (1 - am + af)^2/4.
+// Contract: second-order accurate for every rho_inf; unconditionally stable for linear
+// systems; rho_inf = 1 is the trapezoidal rule (Newmark average acceleration, no numerical
+// damping, energy conserving for linear systems); smaller rho_inf damps the highest
+// frequencies (the ringing axial modes of mooring lines) while keeping second order.
+// Each step solves the nonlinear equations by Newton to a relative residual tolerance.
+
+#include <functional>
+#include <string>
+
+#include "engine/core/types.hpp"
+#include "engine/solve/dense_solver.hpp"
+#include "engine/system/system.hpp"
+
+namespace floatsweep::engine::time {
+
+struct AlphaCoefficients {
+  double alpha_m, alpha_f, beta, gamma;
+  static AlphaCoefficients from_rho_infinity(double rho_inf);
+};
+
+/// Convergence of a Newton solve: max_i |R_i| / (scale_i + floor) <= tolerance, where scale_i
+/// sums the magnitudes of the forces that met in row i.
+double scaled_residual(const system::Assembly& a, const std::vector<bool>& fixed, int* worst);
+
+struct StepperOptions {
+  double rho_infinity = 1.0;
+  double tolerance = 1e-8;
+  int max_iterations = 25;
+  double ramp_s = 0.0;
+};
+
+/// Kinematic state of the whole system at one instant.
+struct Kinematics {
+  core::VecX q, v, a;
+  double t_s = 0.0;
+};
+
+class GeneralizedAlpha {
+ public:
+  GeneralizedAlpha(const system::System& sys, StepperOptions options);
+
+  /// Acceleration consistent with (q, v) at t: solves M a = -R(q, v, 0, t).
+  /// Throws core::NumericalError if the mass matrix is singular.
+  core::VecX initial_acceleration(const core::VecX& q, const core::VecX& v, double t_s);
+
+  /// Advances `state` by h (s). Throws core::NumericalError (time, coordinate) when Newton
+  /// does not converge or the state stops being finite. Returns the Newton iterations used.
+  int step(Kinematics& state, double h_s);
+
+  long total_iterations() const { return total_iterations_; }
+
+ private:
+  const system::System& sys_;
+  StepperOptions options_;
+  AlphaCoefficients c_;
+  system::Assembly assembly_;
+  solve::DenseSolver solver_;
+  long total_iterations_ = 0;
+};
+
+}  // namespace floatsweep::engine::time

@@ -1,0 +1,5 @@
+# io/: every file format (case and campaign YAML, CSV, HDF5 results, JSON).
+file(GLOB_RECURSE IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(fs_io STATIC ${IO_SOURCES})
+target_include_directories(fs_io PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(fs_io PUBLIC fs_engine yaml-cpp hdf5_dep)

@@ -1,0 +1,65 @@
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <numbers>
+
+#include "engine/analysis/statics.hpp"
+#include "engine/system/system.hpp"
+#include "io/case_reader.hpp"
+#include "io/json_writer.hpp"
+#include "scheduler/cli/commands.hpp"
+#include "scheduler/cli/exit_codes.hpp"
+
+namespace floatsweep::scheduler::cli {
+namespace {
+
+// Positions in m and degrees, as the contract reports them.
+core::Vec6 position_in_degrees(const core::VecX& q, int offset) {
+  core::Vec6 p = q.segment<6>(offset);
+  p.tail<3>() *= 180.0 / std::numbers::pi;
+  return p;
+}
+
+}  // namespace
+
+int static_command(const std::string& case_path, bool json) {
+  const model::Case c = io::read_case(case_path);
+  const engine::system::System sys = engine::system::build_system(c);
+  const auto result = engine::analysis::solve_statics(sys, sys.initial_q());
+  const core::VecX zero = core::VecX::Zero(sys.size());
+  if (json) {
+    io::JsonWriter j;
+    j.begin_object().key("bodies").begin_object();
+    for (const auto* b : sys.bodies()) {
+      const core::Vec6 p = position_in_degrees(result.q, b->offset());
+      j.key(b->name()).begin_object().key("position").begin_array();
+      for (int k = 0; k < 6; ++k) j.number(p(k));
+      j.end_array().end_object();
+    }
+    j.end_object().key("lines").begin_object().end_object();
+    j.key("connections").begin_object();
+    for (const auto* s : sys.springs()) {
+      j.key(s->name()).begin_object().key("tension").number(s->tension(result.q, zero));
+      j.end_object();
+    }
+    j.end_object().end_object();
+    std::cout << j.str() << '\n';
+    return kOk;
+  }
+  std::printf("static equilibrium of %s (%d Newton iterations)\n", c.name.c_str(),
+              result.iterations);
+  for (const auto* b : sys.bodies()) {
+    const core::Vec6 p = position_in_degrees(result.q, b->offset());
+    std::printf("  body %-16s x %10.4f m  y %10.4f m  z %10.4f m  roll %8.4f  pitch %8.4f  "
+                "yaw %9.4f deg\n",
+                b->name().c_str(), p(0), p(1), p(2), p(3), p(4), p(5));
+  }
+  for (const auto* s : sys.springs()) {
+    std::printf("  connection %-10s tension %14.6g N\n", s->name().c_str(),
+                s->tension(result.q, zero));
+  }
+  for (const auto& n : result.neutral) std::printf("  note: %s has no restoring; held\n", n.c_str());
+  return kOk;
+}
+
+}  // namespace floatsweep::scheduler::cli
