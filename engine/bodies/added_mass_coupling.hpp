@@ -19,6 +19,11 @@ class AddedMassCoupling : public system::Component {
   void assemble(const system::State& s, system::Assembly& out) const override;
 
  private:
+  /// Generalised forces on (a, b) from the stacked coordinates of both bodies.
+  Eigen::Matrix<double, 12, 1> forces(const Eigen::Matrix<double, 12, 1>& q,
+                                      const Eigen::Matrix<double, 12, 1>& v,
+                                      const Eigen::Matrix<double, 12, 1>& a) const;
+
   std::string name_;
   int offset_a_, offset_b_;
   core::Mat6 a_ab_;  ///< kg, kg m, kg m^2

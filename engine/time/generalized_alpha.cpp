@@ -7,6 +7,11 @@
 #include "engine/loads/applied_load.hpp"
 
 namespace floatsweep::engine::time {
+namespace {
+// A Newton increment this small relative to the coordinates is at the limit of double
+// precision: further iterations only stir round-off.
+constexpr double kRoundOffStep = 1e-14;
+}  // namespace
 
 AlphaCoefficients AlphaCoefficients::from_rho_infinity(double rho) {
   AlphaCoefficients c;
@@ -60,6 +65,7 @@ int GeneralizedAlpha::step(Kinematics& s, double h) {
   core::VecX v(q.size()), a(q.size());
   const double dv_dq = gamma / (beta * h), da_dq = 1.0 / (beta * h * h);
   double residual = 0.0;
+  double last_step = 1.0;  // largest relative size of the last Newton increment
   int worst = 0;
   for (int it = 0; it <= options_.max_iterations; ++it) {
     a = da_dq * (q - q_n - h * v_n) - (0.5 / beta - 1.0) * a_n;
@@ -74,7 +80,8 @@ int GeneralizedAlpha::step(Kinematics& s, double h) {
       throw core::NumericalError(s.t_s + h, sys_.dof_name(worst),
                                  "the state is no longer finite (NaN or infinity)");
     }
-    if (residual <= options_.tolerance) {
+    // Converged, or the increments have reached round-off and cannot improve the residual.
+    if (residual <= options_.tolerance || last_step < kRoundOffStep) {
       s.q = q;
       s.v = v;
       s.a = a;
@@ -88,7 +95,11 @@ int GeneralizedAlpha::step(Kinematics& s, double h) {
     if (auto bad = solver_.factor(tangent, sys_.fixed())) {
       throw core::NumericalError(s.t_s + h, sys_.dof_name(*bad), "singular Newton matrix");
     }
-    q -= solver_.solve(assembly_.residual);
+    const core::VecX dq = solver_.solve(assembly_.residual);
+    last_step = (dq.cwiseAbs().array() /
+                 (q.cwiseAbs().array() + (q - q_n).cwiseAbs().array() + 1e-300))
+                    .maxCoeff();
+    q -= dq;
   }
   std::ostringstream detail;
   detail << "Newton did not converge in " << options_.max_iterations

@@ -1,0 +1,206 @@
+// line_types, lines (ends and segments) and connections.
+
+#include <cmath>
+
+#include "io/case_reader_internal.hpp"
+#include "io/csv_reader.hpp"
+
+namespace floatsweep::io::detail {
+
+namespace {
+
+std::vector<std::string> body_names(const model::Case& c) {
+  std::vector<std::string> out;
+  for (const auto& b : c.bodies) out.push_back(b.name);
+  return out;
+}
+
+// Anchors and prescribed points may sit on the sea floor or the surface, give or take
+// rounding in the numbers a user copies from a drawing.
+double vertical_tolerance_m(double water_depth_m) { return 1e-3 + 1e-6 * water_depth_m; }
+
+void read_prescribed(const YamlNode& p, model::LineEnd& end, const model::Case& c,
+                     const std::string& base_dir) {
+  p.expect_map("a mapping {point, harmonic | time_series}");
+  p.check_keys({"point", "harmonic", "time_series"});
+  end.kind = model::LineEndKind::prescribed;
+  const YamlNode point = p.at("point", "3 numbers, m, the position at rest, global axes");
+  end.point_m = point.as_vec3("m, global axes");
+  const double depth = c.environment.water_depth_m;
+  if (end.point_m.z() < -depth - vertical_tolerance_m(depth))
+    point.item(2).fail("a point not below the sea floor (z >= " + format_number(-depth) + " m)",
+                       format_number(end.point_m.z()) + " m");
+  const std::string kind =
+      p.exactly_one_of({"harmonic", "time_series"}, "the prescribed motion");
+  if (kind == "harmonic") {
+    const YamlNode h = p.at("harmonic");
+    h.expect_map("a mapping {amplitude, period, phase}");
+    h.check_keys({"amplitude", "period", "phase"});
+    end.prescribed_harmonic = true;
+    end.amplitude_m = h.required_vec3("amplitude", "m, global axes");
+    end.period_s = h.required_positive("period", "s");
+    end.phase_rad = deg_to_rad(h.number_or("phase", 0.0, "deg"));
+  } else {
+    const YamlNode ts = p.at("time_series");
+    const std::string path = resolve_path(base_dir, ts.as_string("a path to a CSV file"));
+    const CsvTable t = read_csv(path, 4, ts.where());
+    check_min_rows(t, 2);
+    check_strictly_increasing(t, 0, "time (s)");
+    for (const auto& r : t.rows) {
+      end.time_s.push_back(r[0]);
+      end.offsets_m.emplace_back(r[1], r[2], r[3]);
+    }
+  }
+}
+
+model::LineEnd read_line_end(const YamlNode& e, const model::Case& c,
+                             const std::string& base_dir) {
+  e.expect_map("a line end: {anchor: [x, y, z]}, {body: NAME, point: [x, y, z]} or {prescribed: ...}");
+  e.check_keys({"anchor", "body", "point", "prescribed"});
+  model::LineEnd end;
+  end.where = e.where();
+  const std::string kind = e.exactly_one_of({"anchor", "body", "prescribed"}, "the kind of end");
+  if (kind == "anchor") {
+    e.forbid("point", "with an anchor (the anchor is the point)");
+    end.kind = model::LineEndKind::anchor;
+    const YamlNode a = e.at("anchor");
+    end.point_m = a.as_vec3("m, global axes");
+    const double depth = c.environment.water_depth_m;
+    const double tol = vertical_tolerance_m(depth);
+    if (end.point_m.z() > tol)
+      a.item(2).fail("an anchor at or below the sea surface (z <= 0 m)",
+                     format_number(end.point_m.z()) + " m");
+    if (end.point_m.z() < -depth - tol)
+      a.item(2).fail("an anchor not below the sea floor (z >= -water_depth = " +
+                         format_number(-depth) + " m)",
+                     format_number(end.point_m.z()) + " m");
+  } else if (kind == "body") {
+    end.kind = model::LineEndKind::body;
+    end.body = require_name(e.at("body"), body_names(c), "body");
+    end.point_m = e.required_vec3("point", "m, body axes from the reference point");
+  } else {
+    e.forbid("point", "beside 'prescribed' (its point goes inside it)");
+    read_prescribed(e.at("prescribed"), end, c, base_dir);
+  }
+  return end;
+}
+
+model::Line read_line(const YamlNode& item, const model::Case& c, const std::string& base_dir,
+                      std::vector<std::string>& names) {
+  item.expect_map("a line {name, end_a, end_b, segments}");
+  item.check_keys({"name", "end_a", "end_b", "segments"});
+  model::Line line;
+  line.where = item.where();
+  line.name = read_unique_name(item, names, "line");
+  line.end_a = read_line_end(item.at("end_a", "a line end"), c, base_dir);
+  line.end_b = read_line_end(item.at("end_b", "a line end"), c, base_dir);
+  std::vector<std::string> types;
+  for (const auto& t : c.line_types) types.push_back(t.name);
+  const YamlNode segs = item.at("segments", "a list of {type, length, elements}, from end_a");
+  const auto list = segs.items("a list of segments {type, length, elements}, from end_a");
+  if (list.empty()) segs.fail("at least one segment", "an empty list");
+  double total_m = 0.0;
+  for (const auto& s : list) {
+    s.expect_map("a segment {type, length, elements}");
+    s.check_keys({"type", "length", "elements"});
+    model::Segment seg;
+    seg.where = s.where();
+    seg.type = require_name(s.at("type", "the name of a line type"), types, "line type");
+    seg.length_m = s.required_positive("length", "m, unstretched");
+    seg.elements = static_cast<int>(s.required_integer("elements", 1, "elements"));
+    total_m += seg.length_m;
+    line.segments.push_back(std::move(seg));
+  }
+  // Two fixed ends: an unstretched line shorter than their distance cannot be set up.
+  const auto fixed = [](const model::LineEnd& e) { return e.kind != model::LineEndKind::body; };
+  if (fixed(line.end_a) && fixed(line.end_b)) {
+    const double d = (line.end_a.point_m - line.end_b.point_m).norm();
+    if (total_m < d * (1.0 - 1e-9))
+      segs.fail("total length >= " + format_number(d) +
+                    " m, the distance between its fixed ends (a line too short to reach its "
+                    "ends)",
+                format_number(total_m) + " m");
+  }
+  return line;
+}
+
+model::ConnectionEnd read_connection_end(const YamlNode& e, const model::Case& c) {
+  e.expect_map("a connection end: {body: NAME, point: [x, y, z]} or {anchor: [x, y, z]}");
+  e.check_keys({"body", "point", "anchor"});
+  model::ConnectionEnd end;
+  const std::string kind = e.exactly_one_of({"body", "anchor"}, "the kind of end");
+  if (kind == "anchor") {
+    e.forbid("point", "with an anchor (the anchor is the point)");
+    end.is_anchor = true;
+    end.point_m = e.at("anchor").as_vec3("m, global axes");
+  } else {
+    end.body = require_name(e.at("body"), body_names(c), "body");
+    end.point_m = e.required_vec3("point", "m, body axes from the reference point");
+  }
+  return end;
+}
+
+}  // namespace
+
+std::vector<model::LineType> read_line_types(const YamlNode& list) {
+  std::vector<model::LineType> out;
+  std::vector<std::string> names;
+  for (const auto& item : list.items("a list of line types")) {
+    item.expect_map("a line type {name, diameter, mass_per_length, ea, ...}");
+    item.check_keys({"name", "diameter", "mass_per_length", "weight_in_water", "ea", "ei",
+                     "cd_normal", "cd_tangential", "ca_normal", "ca_tangential", "mbl"});
+    model::LineType t;
+    t.where = item.where();
+    t.name = read_unique_name(item, names, "line type");
+    t.diameter_m = item.required_positive("diameter", "m, hydrodynamic diameter");
+    t.mass_per_length_kg_m = item.required_positive("mass_per_length", "kg/m in air");
+    if (auto w = item.find("weight_in_water")) t.weight_in_water_n_m = w->as_number("N/m");
+    t.ea_n = item.required_positive("ea", "N, axial stiffness");
+    t.ei_n_m2 = item.non_negative_or("ei", 0.0, "N m^2");
+    t.cd_normal = item.non_negative_or("cd_normal", 0.0);
+    t.cd_tangential = item.non_negative_or("cd_tangential", 0.0);
+    t.ca_normal = item.non_negative_or("ca_normal", 0.0);
+    t.ca_tangential = item.non_negative_or("ca_tangential", 0.0);
+    t.mbl_n = item.optional_positive("mbl", "N");
+    out.push_back(std::move(t));
+  }
+  return out;
+}
+
+std::vector<model::Line> read_lines(const YamlNode& list, const model::Case& c,
+                                    const std::string& base_dir) {
+  std::vector<model::Line> out;
+  std::vector<std::string> names;
+  for (const auto& item : list.items("a list of lines"))
+    out.push_back(read_line(item, c, base_dir, names));
+  return out;
+}
+
+std::vector<model::Connection> read_connections(const YamlNode& list, const model::Case& c) {
+  std::vector<model::Connection> out;
+  std::vector<std::string> names;
+  for (const auto& item : list.items("a list of connections")) {
+    item.expect_map("a connection {name, kind, a, b, stiffness, unstretched_length}");
+    item.check_keys({"name", "kind", "a", "b", "stiffness", "unstretched_length", "tension_only",
+                     "damping"});
+    model::Connection k;
+    k.where = item.where();
+    k.name = read_unique_name(item, names, "connection");
+    item.enum_or("kind", {"spring"}, 0);
+    k.a = read_connection_end(item.at("a", "a connection end"), c);
+    const YamlNode b = item.at("b", "a connection end");
+    k.b = read_connection_end(b, c);
+    if (k.a.is_anchor && k.b.is_anchor)
+      b.fail("a body end (a and b cannot both be anchors)", "two anchors");
+    if (!k.a.is_anchor && !k.b.is_anchor && k.a.body == k.b.body)
+      b.at("body").fail("a body other than a's ('" + k.a.body + "')", "'" + k.b.body + "'");
+    k.stiffness_n_m = item.required_non_negative("stiffness", "N/m");
+    k.unstretched_length_m = item.required_non_negative("unstretched_length", "m");
+    k.tension_only = item.bool_or("tension_only", true);
+    k.damping_n_s_m = item.non_negative_or("damping", 0.0, "N s/m");
+    out.push_back(std::move(k));
+  }
+  return out;
+}
+
+}  // namespace floatsweep::io::detail

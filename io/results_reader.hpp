@@ -1,0 +1,35 @@
+#pragma once
+// Reads back from a FloatSweep results file what `floatsweep summary` shows: each case's
+// status and its channels' statistics (not the time series).
+
+#include <string>
+#include <vector>
+
+#include "engine/core/results.hpp"
+
+namespace floatsweep::io {
+
+/// One channel's statistics as stored under /cases/<id>/statistics/<name>/.
+struct ChannelStats {
+  std::string name;   ///< e.g. "bodies/fpso/surge", "connections/hawser/tension"
+  std::string units;  ///< the channel's units, e.g. "m", "kN"
+  core::Statistics statistics;
+};
+
+/// One case as `floatsweep summary` reports it.
+struct CaseSummary {
+  std::string id;
+  std::string status;  ///< "done" or "failed"
+  std::string error;   ///< "" when done
+  double wall_time_s = 0.0;
+  std::string parameters_json;         ///< the case's campaign parameters, a JSON object
+  std::vector<ChannelStats> channels;  ///< in the order they were written
+};
+
+/// Reads every case's status and statistics, cases and channels in the order written.
+/// Throws core::FileError naming the file if it cannot be opened, is not HDF5, is not a
+/// FloatSweep results file (missing format attr), is of a newer format version, or lacks
+/// a part of the layout it needs.
+std::vector<CaseSummary> read_summaries(const std::string& path);
+
+}  // namespace floatsweep::io

@@ -1,0 +1,117 @@
+#include "io/summary_format.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+
+#include "io/json_writer.hpp"
+
+namespace floatsweep::io {
+
+namespace {
+
+constexpr std::size_t kColumns = 7;
+using Row = std::array<std::string, kColumns>;
+const Row kHeader{"channel", "units", "mean", "std", "min", "max", "Tz [s]"};
+
+std::string format_number(double value) {
+  // glibc prints "-nan" for a NaN with its sign bit set; the sign of a NaN means nothing.
+  if (std::isnan(value)) return "nan";
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.5g", value);
+  return buffer;
+}
+
+Row channel_row(const ChannelStats& channel) {
+  const core::Statistics& s = channel.statistics;
+  return {channel.name,
+          channel.units,
+          format_number(s.mean),
+          format_number(s.std),
+          format_number(s.min),
+          format_number(s.max),
+          format_number(s.zero_upcrossing_period_s)};
+}
+
+/// Text columns (channel, units) align left, numbers right; two spaces between columns.
+std::string format_row(const Row& row, const std::array<std::size_t, kColumns>& widths) {
+  std::string line = "  ";
+  for (std::size_t c = 0; c < kColumns; ++c) {
+    const std::string pad(widths[c] - row[c].size(), ' ');
+    if (c > 0) line += "  ";
+    line += c < 2 ? row[c] + pad : pad + row[c];
+  }
+  line.erase(line.find_last_not_of(' ') + 1);
+  return line + "\n";
+}
+
+/// An error message, each of its lines indented under "  error: ".
+std::string format_error(const std::string& error) {
+  std::string out = "  error: ";
+  for (char c : error) {
+    out += c;
+    if (c == '\n') out += "    ";
+  }
+  return out + "\n";
+}
+
+}  // namespace
+
+std::string format_summary_table(const std::vector<CaseSummary>& cases) {
+  if (cases.empty()) return "no cases\n";
+  std::array<std::size_t, kColumns> widths{};
+  const auto widen = [&](const Row& row) {
+    for (std::size_t c = 0; c < kColumns; ++c) widths[c] = std::max(widths[c], row[c].size());
+  };
+  widen(kHeader);
+  for (const CaseSummary& summary : cases) {
+    for (const ChannelStats& channel : summary.channels) widen(channel_row(channel));
+  }
+
+  std::string out;
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const CaseSummary& summary = cases[i];
+    if (i > 0) out += "\n";
+    out += "case " + summary.id + ": " + summary.status + " (" +
+           format_number(summary.wall_time_s) + " s)\n";
+    if (!summary.error.empty()) out += format_error(summary.error);
+    if (summary.channels.empty()) {
+      out += "  (no statistics)\n";
+      continue;
+    }
+    out += format_row(kHeader, widths);
+    for (const ChannelStats& channel : summary.channels) {
+      out += format_row(channel_row(channel), widths);
+    }
+  }
+  return out;
+}
+
+std::string format_summary_json(const std::vector<CaseSummary>& cases) {
+  JsonWriter json;
+  json.begin_object().key("cases").begin_object();
+  for (const CaseSummary& summary : cases) {
+    json.key(summary.id).begin_object();
+    json.key("status").string(summary.status);
+    if (summary.status != "done") json.key("error").string(summary.error);
+    json.key("channels").begin_object();
+    for (const ChannelStats& channel : summary.channels) {
+      const core::Statistics& s = channel.statistics;
+      json.key(channel.name).begin_object();
+      json.key("mean").number(s.mean);
+      json.key("std").number(s.std);
+      json.key("min").number(s.min);
+      json.key("max").number(s.max);
+      json.key("skewness").number(s.skewness);
+      json.key("kurtosis").number(s.kurtosis);
+      json.key("zero_upcrossing_period").number(s.zero_upcrossing_period_s);
+      json.end_object();
+    }
+    json.end_object().end_object();
+  }
+  json.end_object().end_object();
+  return json.str();
+}
+
+}  // namespace floatsweep::io

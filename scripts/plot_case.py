@@ -1,0 +1,184 @@
+#!/usr/bin/python3
+"""Plots one case of a FloatSweep results file: time series and spectra, as PNG.
+
+Usage: /usr/bin/python3 scripts/plot_case.py OUT.h5 [-o PREFIX] [--case ID]
+
+Writes PREFIX_timeseries.png (one subplot per dataset and unit, e.g. the FPSO's translations
+in m and its rotations in deg) and PREFIX_spectra.png (one log-y subplot per channel group
+and unit), and prints the files written. PREFIX defaults to OUT (without .h5) + "_" + case id;
+the case defaults to the first of the campaign.
+Exit status: 0 if something was plotted, 1 if the case has nothing to plot, 2 on bad usage
+or a file that is not a FloatSweep results file.
+"""
+
+import argparse
+import os
+import re
+import sys
+
+import h5py
+import matplotlib
+
+matplotlib.use("Agg")  # no display needed; must precede pyplot
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+SKIP_IN_CASE = ("input", "time", "statistics", "spectra")
+
+
+def text(value):
+    return value.decode("utf-8") if isinstance(value, (bytes, np.bytes_)) else str(value)
+
+
+def walk(group, prefix=""):
+    """(relative path, object) for everything below group, in stored (creation) order."""
+    for name, obj in group.items():
+        path = prefix + name
+        yield path, obj
+        if isinstance(obj, h5py.Group):
+            yield from walk(obj, path + "/")
+
+
+def time_series_panels(case):
+    """[(title, [(label, values)], x)] : one panel per dataset and unit."""
+    if "time" not in case:
+        return []
+    time = case["time"][()]
+    panels = []
+    for path, ds in walk(case):
+        if path.split("/")[0] in SKIP_IN_CASE or not isinstance(ds, h5py.Dataset):
+            continue
+        values = ds[()]
+        values = values.reshape(len(values), -1)
+        ncols = values.shape[1]
+        names = text(ds.attrs.get("columns", "")).split(", ")
+        if len(names) != ncols:
+            names = ["%s[%d]" % (path, i) for i in range(ncols)]
+        units = text(ds.attrs.get("units", "")).split(", ")
+        if len(units) != ncols:
+            units = units[:1] * ncols
+        by_unit = {}
+        for col, (name, unit) in enumerate(zip(names, units)):
+            by_unit.setdefault(unit, []).append((name, values[:, col]))
+        for unit, lines in by_unit.items():
+            panels.append(("%s [%s]" % (path, unit) if unit else path, lines, time))
+    return panels
+
+
+def spectrum_panels(case):
+    """[(title, [(label, density)], frequency)] grouped by parent path and density units."""
+    if "spectra" not in case:
+        return []
+    groups = {}
+    for path, grp in walk(case["spectra"]):
+        if not (isinstance(grp, h5py.Group) and "frequency" in grp and "density" in grp):
+            continue
+        parent, _, leaf = path.rpartition("/")
+        unit = text(grp["density"].attrs.get("units", ""))
+        density = np.asarray(grp["density"][()], dtype=float)
+        density[density <= 0] = np.nan  # a log axis cannot show zeros
+        key = (parent, unit)
+        groups.setdefault(key, []).append((leaf, grp["frequency"][()], density))
+    panels = []
+    for (parent, unit), lines in groups.items():
+        panels.append(("%s [%s]" % (parent or "spectra", unit), lines))
+    return panels
+
+
+def case_title(case_id, case):
+    status = text(case.attrs.get("status", "?"))
+    title = "case %s (%s)" % (case_id, status)
+    error = text(case.attrs.get("error", ""))
+    if error:
+        title += ": " + (error if len(error) <= 90 else error[:87] + "...")
+    return title
+
+
+def draw_time_series(panels, title, filename):
+    fig, axes = plt.subplots(len(panels), 1, sharex=True, squeeze=False,
+                             figsize=(10, 1.0 + 2.2 * len(panels)))
+    for ax, (name, lines, time) in zip(axes[:, 0], panels):
+        for label, values in lines:
+            ax.plot(time, values, linewidth=0.8, label=label)
+        ax.set_ylabel(name, fontsize=8)
+        ax.grid(True, alpha=0.3)
+        ax.legend(fontsize=7, loc="upper right")
+    axes[-1, 0].set_xlabel("time [s]")
+    fig.suptitle(title)
+    fig.tight_layout()
+    fig.savefig(filename, dpi=110)
+    plt.close(fig)
+
+
+def draw_spectra(panels, title, filename):
+    fig, axes = plt.subplots(len(panels), 1, squeeze=False, figsize=(10, 1.0 + 2.6 * len(panels)))
+    for ax, (name, lines) in zip(axes[:, 0], panels):
+        for label, frequency, density in lines:
+            few = len(frequency) < 50  # a short spectrum is unreadable without markers
+            ax.plot(frequency, density, linewidth=0.9, label=label, marker="." if few else None)
+        ax.set_yscale("log")
+        ax.set_ylabel(name, fontsize=8)
+        ax.set_xlabel("ω [rad/s]")
+        ax.grid(True, which="both", alpha=0.3)
+        ax.legend(fontsize=7, loc="upper right")
+    fig.suptitle(title + " — spectral density")
+    fig.tight_layout()
+    fig.savefig(filename, dpi=110)
+    plt.close(fig)
+
+
+def default_prefix(h5_path, case_id):
+    stem = h5_path[:-3] if h5_path.endswith(".h5") else h5_path
+    return stem + "_" + re.sub(r"[^A-Za-z0-9._-]", "_", case_id)
+
+
+def main(argv):
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("results", help="FloatSweep results file (.h5)")
+    parser.add_argument("-o", "--output", metavar="PREFIX", help="output file prefix")
+    parser.add_argument("--case", metavar="ID", help="case to plot (default: the first)")
+    args = parser.parse_args(argv)
+
+    try:
+        f = h5py.File(args.results, "r")
+    except OSError as e:
+        print("%s: cannot open: %s" % (args.results, e), file=sys.stderr)
+        return 2
+    with f:
+        if text(f.attrs.get("format", "")) != "floatsweep-results" or "cases" not in f:
+            print("%s: not a FloatSweep results file" % args.results, file=sys.stderr)
+            return 2
+        ids = [text(i) for i in f["campaign/id"][()]] if "campaign/id" in f else list(f["cases"])
+        if not ids:
+            print("%s: holds no cases" % args.results, file=sys.stderr)
+            return 1
+        case_id = args.case if args.case is not None else ids[0]
+        if case_id not in f["cases"]:
+            print("%s: no case %r; cases are: %s" % (args.results, case_id, ", ".join(ids)),
+                  file=sys.stderr)
+            return 2
+        case = f["cases"][case_id]
+        prefix = args.output or default_prefix(args.results, case_id)
+        if os.path.dirname(prefix):
+            os.makedirs(os.path.dirname(prefix), exist_ok=True)
+        title = case_title(case_id, case)
+        written = []
+        series = time_series_panels(case)
+        if series:
+            written.append(prefix + "_timeseries.png")
+            draw_time_series(series, title, written[-1])
+        spectra = spectrum_panels(case)
+        if spectra:
+            written.append(prefix + "_spectra.png")
+            draw_spectra(spectra, title, written[-1])
+    if not written:
+        print("%s: case %s has no time series or spectra to plot" % (args.results, case_id),
+              file=sys.stderr)
+        return 1
+    for path in written:
+        print(path)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
