@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 #include "engine/analysis/recorder.hpp"
@@ -92,6 +93,8 @@ TEST(SdofHarmonic, SteadyAmplitudeAndPhaseMatchClosedForm) {
   }
   const double det = scc * sss - scs * scs;
   const double p = (sxc * sss - sxs * scs) / det, q = (sxs * scc - sxc * scs) / det;
+  std::printf("steady amplitude %.6f m (closed form %.6f m), lag %.6f rad (%.6f rad)\n",
+              std::hypot(p, q), amp, std::atan2(q, p), lag);
   EXPECT_NEAR(std::hypot(p, q) / amp, 1.0, 5e-3);
   EXPECT_NEAR(std::atan2(q, p), lag, 5e-3 * lag);
 }
@@ -111,6 +114,8 @@ TEST_P(SdofOrder, HalvingTheStepQuartersTheError) {
   }
   for (std::size_t i = 1; i < errors.size(); ++i) {
     const double order = std::log2(errors[i - 1] / errors[i]);
+    std::printf("rho_inf %.1f: max error %.3e m -> %.3e m, order %.3f\n", rho, errors[i - 1],
+                errors[i], order);
     EXPECT_NEAR(order, 2.0, 0.15) << "rho_inf = " << rho << ", errors " << errors[i - 1]
                                   << " -> " << errors[i];
   }

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 #include "engine/analysis/recorder.hpp"
@@ -74,8 +75,11 @@ TEST(TwoMassSpring, DecayPeriodsMatchClosedFormEigenSolution) {
     sum.push_back(x1 + x2);
     diff.push_back(x1 - x2);
   }
-  EXPECT_NEAR(measured_period(rec.time_s(), sum) / t1, 1.0, 2e-3);
-  EXPECT_NEAR(measured_period(rec.time_s(), diff) / t2, 1.0, 2e-3);
+  const double m1p = measured_period(rec.time_s(), sum), m2p = measured_period(rec.time_s(), diff);
+  std::printf("in-phase mode: %.4f s (closed form %.4f s); out-of-phase: %.4f s (%.4f s)\n", m1p,
+              t1, m2p, t2);
+  EXPECT_NEAR(m1p / t1, 1.0, 2e-3);
+  EXPECT_NEAR(m2p / t2, 1.0, 2e-3);
   // The two periods differ by under 1 %: a loose check would not tell them apart.
   EXPECT_GT(std::abs(t1 - t2) / t1, 5e-3);
 }
