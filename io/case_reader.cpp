@@ -21,7 +21,9 @@ std::string resolve_path(const std::string& base_dir, const std::string& path) {
   return (std::filesystem::path(base_dir) / p).lexically_normal().string();
 }
 
-double deg_to_rad(double degrees) { return degrees * std::numbers::pi / 180.0; }
+double deg_to_rad(double degrees) {
+  return degrees * std::numbers::pi / 180.0;
+}
 
 const std::vector<std::string>& dof_names() {
   static const std::vector<std::string> names(model::kDofNames.begin(), model::kDofNames.end());
@@ -47,8 +49,7 @@ std::string require_name(const YamlNode& node, const std::vector<std::string>& n
   const std::string text = node.as_string("the name of a " + what);
   if (std::find(names.begin(), names.end(), text) != names.end()) return text;
   std::string expected = "the name of a " + what + " (" +
-                         (names.empty() ? std::string("there are none") : join_names(names)) +
-                         ")";
+                         (names.empty() ? std::string("there are none") : join_names(names)) + ")";
   const std::string guess = closest_name(text, names);
   if (!guess.empty()) expected += "; did you mean '" + guess + "'?";
   node.fail(expected, "'" + text + "'");
@@ -59,8 +60,8 @@ std::string require_name(const YamlNode& node, const std::vector<std::string>& n
 namespace {
 
 const std::vector<std::string> kTopKeys = {
-    "floatsweep", "name",  "environment", "hydro",       "bodies",
-    "line_types", "lines", "connections", "analysis",    "added_mass_coupling"};
+    "floatsweep", "name",  "environment", "hydro",    "bodies",
+    "line_types", "lines", "connections", "analysis", "added_mass_coupling"};
 
 // Time series must span the whole run: the engine interpolates, it does not extrapolate.
 void check_covers(const std::vector<double>& time_s, const core::SourceLocation& where,
@@ -68,11 +69,11 @@ void check_covers(const std::vector<double>& time_s, const core::SourceLocation&
   if (time_s.empty()) return;
   const double tol = 1e-9 * std::max(1.0, duration_s);
   if (time_s.front() <= tol && time_s.back() >= duration_s - tol) return;
-  throw core::InputError(where,
-                         "a time series covering 0 to " + format_number(duration_s) +
-                             " s (the analysis duration)",
-                         "times " + format_number(time_s.front()) + " to " +
-                             format_number(time_s.back()) + " s in '" + source + "'");
+  throw core::InputError(
+      where,
+      "a time series covering 0 to " + format_number(duration_s) + " s (the analysis duration)",
+      "times " + format_number(time_s.front()) + " to " + format_number(time_s.back()) + " s in '" +
+          source + "'");
 }
 
 void check_time_series_cover(const model::Case& c) {

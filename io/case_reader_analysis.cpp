@@ -34,8 +34,8 @@ void read_time_stepping(const YamlNode& a, model::Analysis& an) {
       const double above = std::max(1.0, std::ceil(ratio)) * an.time_step_s;
       std::string hint = format_number(below) + " s";
       if (above != below) hint += " or " + format_number(above) + " s";
-      o->fail("a whole multiple of the time step " + format_number(an.time_step_s) +
-                  " s (e.g. " + hint + ")",
+      o->fail("a whole multiple of the time step " + format_number(an.time_step_s) + " s (e.g. " +
+                  hint + ")",
               format_number(oi) + " s");
     }
     an.output_interval_s = n * an.time_step_s;
@@ -53,9 +53,8 @@ void read_decay(const YamlNode& a, model::Analysis& an, const model::Case& c) {
   an.decay_body = require_name(a.at("body", "the body to displace"), bodies, "body");
   const YamlNode dof = a.at("dof", "the DOF to displace: surge, sway, heave, roll, pitch, yaw");
   an.decay_dof = static_cast<int>(dof.as_enum(dof_names()));
-  const auto& body =
-      *std::find_if(c.bodies.begin(), c.bodies.end(),
-                    [&](const model::Body& b) { return b.name == an.decay_body; });
+  const auto& body = *std::find_if(c.bodies.begin(), c.bodies.end(),
+                                   [&](const model::Body& b) { return b.name == an.decay_body; });
   if (body.fixed_dofs[static_cast<std::size_t>(an.decay_dof)])
     dof.fail("a DOF that is free on '" + body.name + "' (not in its fixed_dofs)",
              "'" + dof_names()[static_cast<std::size_t>(an.decay_dof)] + "'");
@@ -74,7 +73,8 @@ model::Analysis read_analysis(const YamlNode& a, const model::Case& c) {
                 "wave_drift", "body", "dof", "offset", "integrator", "newton"});
   model::Analysis an;
   an.where = a.where();
-  an.type = static_cast<model::AnalysisType>(a.required_enum("type", {"static", "decay", "dynamic"}));
+  an.type =
+      static_cast<model::AnalysisType>(a.required_enum("type", {"static", "decay", "dynamic"}));
   if (an.type == model::AnalysisType::statics) {
     for (const char* k : {"duration", "time_step", "ramp", "output_interval", "integrator"})
       a.forbid(k, "in a static analysis (it has no time)");

@@ -12,10 +12,22 @@ namespace floatsweep::io::detail {
 
 namespace {
 
-const std::vector<std::string> kBodyKeys = {
-    "name",     "hydro",        "mass",   "cog",     "radii_of_gyration", "inertia",
-    "position", "hydrostatics", "displaced_volume",  "damping",           "wind",
-    "current",  "fixed_dofs",   "added_mass",        "stiffness",         "loads"};
+const std::vector<std::string> kBodyKeys = {"name",
+                                            "hydro",
+                                            "mass",
+                                            "cog",
+                                            "radii_of_gyration",
+                                            "inertia",
+                                            "position",
+                                            "hydrostatics",
+                                            "displaced_volume",
+                                            "damping",
+                                            "wind",
+                                            "current",
+                                            "fixed_dofs",
+                                            "added_mass",
+                                            "stiffness",
+                                            "loads"};
 
 std::vector<std::string> hydro_names(const model::Case& c) {
   std::vector<std::string> out;
@@ -32,8 +44,8 @@ Mat3 read_inertia(const YamlNode& node) {
   for (int i = 0; i < 3; ++i)
     for (int j = i + 1; j < 3; ++j) {
       if (std::abs(m(i, j) - m(j, i)) <= 1e-9 * scale) continue;
-      const YamlNode x = node.item(static_cast<std::size_t>(j + off))
-                             .item(static_cast<std::size_t>(i + off));
+      const YamlNode x =
+          node.item(static_cast<std::size_t>(j + off)).item(static_cast<std::size_t>(i + off));
       x.fail("a symmetric inertia matrix (row " + std::to_string(j + off + 1) + ", column " +
                  std::to_string(i + off + 1) + " equal to " + format_number(m(i, j)) +
                  ", its mirror)",
@@ -71,11 +83,10 @@ CsvTable read_coefficient_table(const YamlNode& node, const std::string& base_di
       for (int k = 1; k < 4; ++k) scale = std::max(scale, std::abs(r[k]));
     for (int k = 1; k < 4; ++k)
       if (std::abs(t.rows[n][k] - t.rows[0][k]) > 1e-6 * scale)
-        throw core::InputError(t.where(n),
-                               "the 360 deg row equal to the 0 deg row (a closed circle)",
-                               "value " + std::to_string(k + 1) + " = " +
-                                   format_number(t.rows[n][k]) + " against " +
-                                   format_number(t.rows[0][k]));
+        throw core::InputError(
+            t.where(n), "the 360 deg row equal to the 0 deg row (a closed circle)",
+            "value " + std::to_string(k + 1) + " = " + format_number(t.rows[n][k]) + " against " +
+                format_number(t.rows[0][k]));
   }
   return t;
 }
@@ -92,8 +103,8 @@ model::HullLoad read_hull_load(const YamlNode& node, bool wind, const std::strin
       node.check_keys({"model", "coefficient", "cw", "centre"}, "(keys of the coefficient model)");
     else
       node.check_keys({"model", "coefficient", "centre"}, "(keys of the coefficient model)");
-    const std::string key = wind ? node.exactly_one_of({"coefficient", "cw"}, "N s^2/m^2")
-                                 : std::string("coefficient");
+    const std::string key =
+        wind ? node.exactly_one_of({"coefficient", "cw"}, "N s^2/m^2") : std::string("coefficient");
     h.coefficient = node.required_non_negative(key, "N s^2/m^2, F = c V^2");
   } else {
     h.model = model::HullLoadModel::table;
@@ -172,8 +183,8 @@ model::Body read_body(const YamlNode& item, const model::Case& c, const std::str
   if (auto h = item.find("hydro")) {
     h->expect_map("a mapping {set: NAME, body: N}");
     h->check_keys({"set", "body"});
-    b.hydro.set = require_name(h->at("set", "the name of a hydro set"), hydro_names(c),
-                               "hydro set");
+    b.hydro.set =
+        require_name(h->at("set", "the name of a hydro set"), hydro_names(c), "hydro set");
     b.hydro.body = static_cast<int>(h->integer_or("body", 1, 1));
   }
   b.mass_kg = item.required_positive("mass", "kg");
@@ -195,7 +206,8 @@ model::Body read_body(const YamlNode& item, const model::Case& c, const std::str
       b.hydrostatics = model::HydrostaticsSource::matrix;
       b.hydrostatic_matrix = hs->as_matrix6();
     } else {
-      hs->as_enum({"wamit"});
+      if (!hs->is_scalar() || hs->raw().Scalar() != "wamit")
+        hs->fail("'wamit' or a matrix (6 numbers, the diagonal, or 6 lists of 6)");
       if (b.hydro.set.empty())
         hs->fail("a hydro set on this body (hydro: {set, body}) for 'hydrostatics: wamit'",
                  "a body without hydro");
@@ -259,7 +271,8 @@ std::vector<model::AddedMassCoupling> read_added_mass_coupling(const YamlNode& l
     k.body_a = require_name(item.at("a", "the name of a body"), bodies, "body");
     const YamlNode bn = item.at("b", "the name of a body");
     k.body_b = require_name(bn, bodies, "body");
-    if (k.body_a == k.body_b) bn.fail("a body other than a ('" + k.body_a + "')", "'" + k.body_b + "'");
+    if (k.body_a == k.body_b)
+      bn.fail("a body other than a ('" + k.body_a + "')", "'" + k.body_b + "'");
     for (const auto& prev : out)
       if ((prev.body_a == k.body_a && prev.body_b == k.body_b) ||
           (prev.body_a == k.body_b && prev.body_b == k.body_a))

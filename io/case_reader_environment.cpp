@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <limits>
 #include <numbers>
 
 #include "io/case_reader_internal.hpp"
@@ -20,8 +21,7 @@ constexpr long long kComponentsDefault = 100;
 model::Waves read_waves(const YamlNode& w) {
   w.expect_map("a mapping of wave keys (spectrum, hs, tp, heading, ...)");
   model::Waves waves;
-  static const std::vector<std::string> kinds = {"none", "jonswap", "pierson_moskowitz",
-                                                 "regular"};
+  static const std::vector<std::string> kinds = {"none", "jonswap", "pierson_moskowitz", "regular"};
   const std::size_t kind = w.required_enum("spectrum", kinds);
   waves.spectrum = static_cast<model::WaveSpectrum>(kind);
   switch (waves.spectrum) {
@@ -40,9 +40,9 @@ model::Waves read_waves(const YamlNode& w) {
                    "(keys of a JONSWAP sea)");
       break;
     case model::WaveSpectrum::pierson_moskowitz:
-      w.check_keys({"spectrum", "hs", "tp", "heading", "omega_min", "omega_max", "components",
-                    "seed"},
-                   "(keys of a Pierson-Moskowitz sea; gamma is JONSWAP's)");
+      w.check_keys(
+          {"spectrum", "hs", "tp", "heading", "omega_min", "omega_max", "components", "seed"},
+          "(keys of a Pierson-Moskowitz sea; gamma is JONSWAP's)");
       break;
   }
   waves.hs_m = w.required_positive("hs", "m, significant wave height");
@@ -55,8 +55,7 @@ model::Waves read_waves(const YamlNode& w) {
   waves.omega_max_rad_s = w.positive_or("omega_max", kOmegaMaxDefault, "rad/s");
   if (waves.omega_max_rad_s <= waves.omega_min_rad_s) {
     const YamlNode at = w.find("omega_max") ? *w.find("omega_max") : w;
-    at.fail("omega_max greater than omega_min (" + format_number(waves.omega_min_rad_s) +
-                " rad/s)",
+    at.fail("omega_max greater than omega_min (" + format_number(waves.omega_min_rad_s) + " rad/s)",
             format_number(waves.omega_max_rad_s) + " rad/s");
   }
   const double omega_p = 2.0 * std::numbers::pi / waves.tp_s;
@@ -64,10 +63,11 @@ model::Waves read_waves(const YamlNode& w) {
     w.at("tp").fail("a peak frequency 2 pi / tp inside omega_min..omega_max (" +
                         format_number(waves.omega_min_rad_s) + " to " +
                         format_number(waves.omega_max_rad_s) + " rad/s)",
-                    "tp = " + format_number(waves.tp_s) + " s, 2 pi / tp = " +
-                        format_number(omega_p) + " rad/s");
+                    "tp = " + format_number(waves.tp_s) +
+                        " s, 2 pi / tp = " + format_number(omega_p) + " rad/s");
   waves.components = static_cast<int>(w.integer_or("components", kComponentsDefault, 1));
-  waves.seed = static_cast<std::uint64_t>(w.integer_or("seed", 1, 0));
+  waves.seed =
+      static_cast<std::uint64_t>(w.integer_or("seed", 1, 0, std::numeric_limits<long long>::max()));
   return waves;
 }
 
@@ -93,7 +93,8 @@ model::Wind read_wind(const YamlNode& w) {
   wind.speed_m_s = w.required_non_negative("speed", "m/s, 1-hour mean at reference_height");
   wind.reference_height_m = w.positive_or("reference_height", 10.0, "m above the surface");
   wind.heading_deg = w.required_number("heading", "deg, direction of travel");
-  wind.seed = static_cast<std::uint64_t>(w.integer_or("seed", 1, 0));
+  wind.seed =
+      static_cast<std::uint64_t>(w.integer_or("seed", 1, 0, std::numeric_limits<long long>::max()));
   return wind;
 }
 
@@ -166,8 +167,8 @@ std::vector<model::HydroSet> read_hydro(const YamlNode& list, const std::string&
     const YamlNode w = item.at("wamit", "path of the WAMIT output, without extension");
     const std::string path = w.as_string("a path to WAMIT output, without extension");
     // The reader adds .1 .3 .hst ...; a path with one of them is a mistake, not a choice.
-    static const std::vector<std::string> exts = {".1",  ".2",   ".3",   ".hst", ".8",
-                                                  ".9",  ".12d", ".12s", ".out", ".gdf"};
+    static const std::vector<std::string> exts = {".1", ".2",   ".3",   ".hst", ".8",
+                                                  ".9", ".12d", ".12s", ".out", ".gdf"};
     const std::string ext = std::filesystem::path(path).extension().string();
     if (std::find(exts.begin(), exts.end(), ext) != exts.end())
       w.fail("a WAMIT path without extension (e.g. 'hydro/tandem')", "'" + path + "'");

@@ -17,7 +17,9 @@ std::vector<std::string> body_names(const model::Case& c) {
 
 // Anchors and prescribed points may sit on the sea floor or the surface, give or take
 // rounding in the numbers a user copies from a drawing.
-double vertical_tolerance_m(double water_depth_m) { return 1e-3 + 1e-6 * water_depth_m; }
+double vertical_tolerance_m(double water_depth_m) {
+  return 1e-3 + 1e-6 * water_depth_m;
+}
 
 void read_prescribed(const YamlNode& p, model::LineEnd& end, const model::Case& c,
                      const std::string& base_dir) {
@@ -30,8 +32,7 @@ void read_prescribed(const YamlNode& p, model::LineEnd& end, const model::Case& 
   if (end.point_m.z() < -depth - vertical_tolerance_m(depth))
     point.item(2).fail("a point not below the sea floor (z >= " + format_number(-depth) + " m)",
                        format_number(end.point_m.z()) + " m");
-  const std::string kind =
-      p.exactly_one_of({"harmonic", "time_series"}, "the prescribed motion");
+  const std::string kind = p.exactly_one_of({"harmonic", "time_series"}, "the prescribed motion");
   if (kind == "harmonic") {
     const YamlNode h = p.at("harmonic");
     h.expect_map("a mapping {amplitude, period, phase}");
@@ -53,9 +54,9 @@ void read_prescribed(const YamlNode& p, model::LineEnd& end, const model::Case& 
   }
 }
 
-model::LineEnd read_line_end(const YamlNode& e, const model::Case& c,
-                             const std::string& base_dir) {
-  e.expect_map("a line end: {anchor: [x, y, z]}, {body: NAME, point: [x, y, z]} or {prescribed: ...}");
+model::LineEnd read_line_end(const YamlNode& e, const model::Case& c, const std::string& base_dir) {
+  e.expect_map(
+      "a line end: {anchor: [x, y, z]}, {body: NAME, point: [x, y, z]} or {prescribed: ...}");
   e.check_keys({"anchor", "body", "point", "prescribed"});
   model::LineEnd end;
   end.where = e.where();
@@ -71,9 +72,9 @@ model::LineEnd read_line_end(const YamlNode& e, const model::Case& c,
       a.item(2).fail("an anchor at or below the sea surface (z <= 0 m)",
                      format_number(end.point_m.z()) + " m");
     if (end.point_m.z() < -depth - tol)
-      a.item(2).fail("an anchor not below the sea floor (z >= -water_depth = " +
-                         format_number(-depth) + " m)",
-                     format_number(end.point_m.z()) + " m");
+      a.item(2).fail(
+          "an anchor not below the sea floor (z >= -water_depth = " + format_number(-depth) + " m)",
+          format_number(end.point_m.z()) + " m");
   } else if (kind == "body") {
     end.kind = model::LineEndKind::body;
     end.body = require_name(e.at("body"), body_names(c), "body");
@@ -181,8 +182,8 @@ std::vector<model::Connection> read_connections(const YamlNode& list, const mode
   std::vector<std::string> names;
   for (const auto& item : list.items("a list of connections")) {
     item.expect_map("a connection {name, kind, a, b, stiffness, unstretched_length}");
-    item.check_keys({"name", "kind", "a", "b", "stiffness", "unstretched_length", "tension_only",
-                     "damping"});
+    item.check_keys(
+        {"name", "kind", "a", "b", "stiffness", "unstretched_length", "tension_only", "damping"});
     model::Connection k;
     k.where = item.where();
     k.name = read_unique_name(item, names, "connection");

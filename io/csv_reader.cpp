@@ -24,10 +24,11 @@ std::vector<Field> split(const std::string& line) {
   std::size_t start = 0;
   while (true) {
     const std::size_t comma = line.find(',', start);
-    const std::string raw = line.substr(start, comma == std::string::npos ? std::string::npos
-                                                                          : comma - start);
+    const std::string raw =
+        line.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
     const auto lead = raw.find_first_not_of(" \t");
-    out.push_back({trim(raw), static_cast<int>(start + (lead == std::string::npos ? 0 : lead)) + 1});
+    out.push_back(
+        {trim(raw), static_cast<int>(start + (lead == std::string::npos ? 0 : lead)) + 1});
     if (comma == std::string::npos) break;
     start = comma + 1;
   }
@@ -103,10 +104,9 @@ CsvTable read_csv(const std::string& path, std::size_t expected_columns,
     }
     seen_content = true;
     if (bad)
-      throw core::InputError(core::SourceLocation{path, line_no, bad->column, table.key_path},
-                             want, "'" + bad->text + "' (value " +
-                                       std::to_string(bad - fields.data() + 1) + " of '" + body +
-                                       "')");
+      throw core::InputError(core::SourceLocation{path, line_no, bad->column, table.key_path}, want,
+                             "'" + bad->text + "' (value " +
+                                 std::to_string(bad - fields.data() + 1) + " of '" + body + "')");
     if (values.size() != expected_columns)
       throw core::InputError(here, want, count_word(values.size(), "value") + ": '" + body + "'");
     table.rows.push_back(std::move(values));
@@ -132,8 +132,7 @@ void check_strictly_increasing(const CsvTable& table, std::size_t c, const std::
 void check_min_rows(const CsvTable& table, std::size_t n) {
   if (table.rows.size() >= n) return;
   throw core::InputError(core::SourceLocation{table.path, 0, 0, table.key_path},
-                         "at least " + count_word(n, "row"),
-                         count_word(table.rows.size(), "row"));
+                         "at least " + count_word(n, "row"), count_word(table.rows.size(), "row"));
 }
 
 }  // namespace floatsweep::io

@@ -48,8 +48,8 @@ bool parse_number(const std::string& text, double& out) {
   const char* last = text.data() + text.size();
   if (*first == '+') ++first;
   // Refuse words ("inf", "nan", "yes") before from_chars, which would take some of them.
-  if (first == last || !(std::isdigit(static_cast<unsigned char>(*first)) || *first == '.' ||
-                         *first == '-'))
+  if (first == last ||
+      !(std::isdigit(static_cast<unsigned char>(*first)) || *first == '.' || *first == '-'))
     return false;
   const auto [ptr, ec] = std::from_chars(first, last, out, std::chars_format::general);
   return ec == std::errc() && ptr == last && std::isfinite(out);
@@ -82,10 +82,9 @@ YAML::Node parse_yaml(const std::string& text, const std::string& file_label) {
   if (docs.empty()) return YAML::Node();
   if (docs.size() > 1) {
     const YAML::Mark m = docs[1].Mark();
-    throw core::InputError(
-        core::SourceLocation{file_label, m.is_null() ? 0 : m.line + 1,
-                             m.is_null() ? 0 : m.column + 1, ""},
-        "one YAML document per file", "a second document (after '---')");
+    throw core::InputError(core::SourceLocation{file_label, m.is_null() ? 0 : m.line + 1,
+                                                m.is_null() ? 0 : m.column + 1, ""},
+                           "one YAML document per file", "a second document (after '---')");
   }
   return docs.front();
 }
@@ -103,7 +102,8 @@ std::string closest_name(const std::string& found, const std::vector<std::string
   }
   // A typo changes a letter or two; anything further is another word.
   const std::size_t limit = std::min<std::size_t>(2, std::max<std::size_t>(1, found.size() / 3));
-  if (best_d == std::string::npos || best_d > limit || best == found) return "";
+  if (best_d == std::string::npos || best_d > limit || best_d >= found.size() || best == found)
+    return "";
   return best;
 }
 
@@ -142,9 +142,13 @@ void YamlNode::fail(const std::string& expected, const std::string& found) const
   throw core::InputError(where(), expected, found);
 }
 
-void YamlNode::fail(const std::string& expected) const { fail(expected, describe()); }
+void YamlNode::fail(const std::string& expected) const {
+  fail(expected, describe());
+}
 
-std::string YamlNode::scalar_text() const { return node_.IsScalar() ? node_.Scalar() : ""; }
+std::string YamlNode::scalar_text() const {
+  return node_.IsScalar() ? node_.Scalar() : "";
+}
 
 std::string YamlNode::describe() const {
   if (is_null()) return "nothing";
@@ -175,7 +179,9 @@ YamlNode YamlNode::child(const YAML::Node& value, const std::string& key,
   return YamlNode(value, file_, join_path(path_, key), key_mark);
 }
 
-bool YamlNode::has(const std::string& key) const { return find(key).has_value(); }
+bool YamlNode::has(const std::string& key) const {
+  return find(key).has_value();
+}
 
 std::optional<YamlNode> YamlNode::find(const std::string& key) const {
   expect_map();
@@ -253,7 +259,9 @@ void YamlNode::forbid(const std::string& key, const std::string& why) const {
 
 // ---------------------------------------------------------------- lists
 
-std::size_t YamlNode::size() const { return node_.IsSequence() ? node_.size() : 0; }
+std::size_t YamlNode::size() const {
+  return node_.IsSequence() ? node_.size() : 0;
+}
 
 YamlNode YamlNode::item(std::size_t i) const {
   return YamlNode(node_[i], file_, path_ + "[" + std::to_string(i) + "]", node_.Mark());
@@ -297,12 +305,13 @@ double YamlNode::as_number_in(double lo, double hi, const std::string& unit) con
   return x;
 }
 
-long long YamlNode::as_integer(long long min_value, const std::string& unit) const {
+long long YamlNode::as_integer(long long min_value, const std::string& unit,
+                               long long max_value) const {
   long long x = 0;
-  if (!is_scalar() || node_.Tag() == "!" || !parse_integer(scalar_text(), x) || x < min_value) {
-    const std::string base = min_value == 0   ? "a whole number >= 0"
-                             : min_value == 1 ? "a whole number >= 1"
-                                              : "a whole number >= " + std::to_string(min_value);
+  if (!is_scalar() || node_.Tag() == "!" || !parse_integer(scalar_text(), x) || x < min_value ||
+      x > max_value) {
+    std::string base = "a whole number >= " + std::to_string(min_value);
+    if (x > max_value) base += " and <= " + std::to_string(max_value);
     fail(with_unit(base, unit));
   }
   return x;
@@ -358,7 +367,8 @@ Vec6 YamlNode::as_vec6(const std::string& unit) const {
 
 Mat6 YamlNode::as_matrix6(bool non_negative_diagonal) const {
   const std::string expected = "a list of 6 numbers (the diagonal) or 6 lists of 6 numbers";
-  if (!is_list() || size() != 6) fail(expected, is_list() ? "a list of " + std::to_string(size()) : describe());
+  if (!is_list() || size() != 6)
+    fail(expected, is_list() ? "a list of " + std::to_string(size()) : describe());
   Mat6 m = Mat6::Zero();
   const bool full = item(0).is_list();
   for (int i = 0; i < 6; ++i) {
@@ -401,8 +411,7 @@ double YamlNode::required_number(const std::string& key, const std::string& unit
   return at(key, unit).as_number(unit);
 }
 
-double YamlNode::number_or(const std::string& key, double fallback,
-                           const std::string& unit) const {
+double YamlNode::number_or(const std::string& key, double fallback, const std::string& unit) const {
   auto n = find(key);
   return n ? n->as_number(unit) : fallback;
 }
@@ -439,10 +448,10 @@ long long YamlNode::required_integer(const std::string& key, long long min_value
   return at(key, unit).as_integer(min_value, unit);
 }
 
-long long YamlNode::integer_or(const std::string& key, long long fallback,
-                               long long min_value) const {
+long long YamlNode::integer_or(const std::string& key, long long fallback, long long min_value,
+                               long long max_value) const {
   auto n = find(key);
-  return n ? n->as_integer(min_value) : fallback;
+  return n ? n->as_integer(min_value, "", max_value) : fallback;
 }
 
 bool YamlNode::bool_or(const std::string& key, bool fallback) const {

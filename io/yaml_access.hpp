@@ -10,6 +10,7 @@
 
 #include <Eigen/Dense>
 #include <cstddef>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -45,6 +46,8 @@ std::string format_number(double value);
 /// A YAML node with its file and key path.
 class YamlNode {
  public:
+  static constexpr long long kIntMax = std::numeric_limits<int>::max();
+
   /// `key_mark` is where the key naming this node is: used when the value is empty
   /// (`mass:` with nothing after it), whose own mark is wherever the parser stopped.
   YamlNode(YAML::Node node, std::string file, std::string key_path,
@@ -109,8 +112,10 @@ class YamlNode {
   double as_non_negative(const std::string& unit = "") const;  ///< >= 0
   /// lo <= x <= hi.
   double as_number_in(double lo, double hi, const std::string& unit = "") const;
-  /// A whole number >= min_value (written without a decimal point).
-  long long as_integer(long long min_value, const std::string& unit = "") const;
+  /// A whole number from min_value to max_value (written without a decimal point). The
+  /// default maximum is INT_MAX, so that counts fit an int.
+  long long as_integer(long long min_value, const std::string& unit = "",
+                       long long max_value = kIntMax) const;
   bool as_bool() const;  ///< true | false
   /// A non-empty scalar.
   std::string as_string(const std::string& what = "a non-empty text") const;
@@ -140,7 +145,8 @@ class YamlNode {
                          const std::string& unit = "") const;
   long long required_integer(const std::string& key, long long min_value,
                              const std::string& unit = "") const;
-  long long integer_or(const std::string& key, long long fallback, long long min_value) const;
+  long long integer_or(const std::string& key, long long fallback, long long min_value,
+                       long long max_value = kIntMax) const;
   bool bool_or(const std::string& key, bool fallback) const;
   std::string required_string(const std::string& key, const std::string& what = "") const;
   std::size_t required_enum(const std::string& key, const std::vector<std::string>& names) const;

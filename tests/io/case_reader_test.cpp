@@ -240,9 +240,9 @@ TEST(CaseReader, DecayOffsetInDegreesForRotations) {
 }
 
 TEST(CaseReader, StaticNeedsNoTime) {
-  const auto c = parse_case(
-      edit("  type: dynamic\n  duration: 100\n  time_step: 0.1\n", "  type: static\n"),
-      "case.yaml", kDataDir);
+  const auto c =
+      parse_case(edit("  type: dynamic\n  duration: 100\n  time_step: 0.1\n", "  type: static\n"),
+                 "case.yaml", kDataDir);
   EXPECT_EQ(c.analysis.type, model::AnalysisType::statics);
 }
 
@@ -328,7 +328,8 @@ TEST(CaseReaderErrors, NonPositiveTimeStep) {
 }
 
 TEST(CaseReaderErrors, OutputIntervalNotAMultiple) {
-  const std::string text = edit("  time_step: 0.1\n", "  time_step: 0.1\n  output_interval: 0.25\n");
+  const std::string text =
+      edit("  time_step: 0.1\n", "  time_step: 0.1\n  output_interval: 0.25\n");
   const auto e = error_of(text);
   EXPECT_EQ(e.where().line, line_of(text, "output_interval"));
   EXPECT_EQ(e.where().key_path, "analysis.output_interval");
@@ -384,7 +385,8 @@ TEST(CaseReaderErrors, TimeSeriesMustCoverTheRun) {
 }
 
 TEST(CaseReaderErrors, YamlSyntaxError) {
-  const std::string text = edit("radii_of_gyration: [10, 20, 20]", "radii_of_gyration: [10, 20, 20");
+  const std::string text =
+      edit("radii_of_gyration: [10, 20, 20]", "radii_of_gyration: [10, 20, 20");
   const auto e = error_of(text);
   EXPECT_EQ(e.where().file, "case.yaml");
   EXPECT_GE(e.where().line, line_of(text, "[10, 20, 20"));
@@ -429,7 +431,8 @@ TEST(CaseReaderErrors, AnchorBelowTheSeaFloor) {
 }
 
 TEST(CaseReaderErrors, LineTooShortBetweenFixedEnds) {
-  std::string text = edit("end_b: {body: fpso, point: [10, 0, -5]}", "end_b: {anchor: [0, 0, -100]}");
+  std::string text =
+      edit("end_b: {body: fpso, point: [10, 0, -5]}", "end_b: {anchor: [0, 0, -100]}");
   text = edit("length: 350", "length: 250", text);
   const auto e = error_of(text);
   EXPECT_EQ(e.where().line, line_of(text, "- {type: chain"));  // the list itself
@@ -465,7 +468,8 @@ TEST(CaseReaderErrors, UnknownSegmentType) {
 }
 
 TEST(CaseReaderErrors, UnknownDofInFixedDofs) {
-  const std::string text = edit("    mass: 5.0e5\n", "    mass: 5.0e5\n    fixed_dofs: [heave, rool]\n");
+  const std::string text =
+      edit("    mass: 5.0e5\n", "    mass: 5.0e5\n    fixed_dofs: [heave, rool]\n");
   const auto e = error_of(text);
   EXPECT_EQ(e.where().line, line_of(text, "rool"));
   EXPECT_EQ(e.where().column, column_of(text, "[heave, rool]", "rool"));
@@ -475,7 +479,8 @@ TEST(CaseReaderErrors, UnknownDofInFixedDofs) {
 }
 
 TEST(CaseReaderErrors, DuplicateFixedDof) {
-  const auto e = error_of(edit("    mass: 5.0e5\n", "    mass: 5.0e5\n    fixed_dofs: [heave, heave]\n"));
+  const auto e =
+      error_of(edit("    mass: 5.0e5\n", "    mass: 5.0e5\n    fixed_dofs: [heave, heave]\n"));
   EXPECT_EQ(e.where().key_path, "bodies[1].fixed_dofs[1]");
   EXPECT_EQ(e.found(), "'heave' again");
 }
@@ -498,7 +503,8 @@ TEST(CaseReaderErrors, DecayWithoutOffset) {
 }
 
 TEST(CaseReaderErrors, DecayOfAFixedDof) {
-  std::string text = edit("  type: dynamic\n", "  type: decay\n  body: fpso\n  dof: heave\n  offset: 1\n");
+  std::string text =
+      edit("  type: dynamic\n", "  type: decay\n  body: fpso\n  dof: heave\n  offset: 1\n");
   text = edit("    mass: 1.0e6\n", "    mass: 1.0e6\n    fixed_dofs: [heave]\n", text);
   const auto e = error_of(text);
   EXPECT_EQ(e.where().key_path, "analysis.dof");
@@ -526,8 +532,8 @@ TEST(CaseReaderErrors, NonSymmetricInertia) {
 }
 
 TEST(CaseReaderErrors, InertiaNotPositiveDefinite) {
-  const auto e = error_of(edit("radii_of_gyration: [10, 20, 20]",
-                               "inertia: [[1, 2, 0], [2, 1, 0], [0, 0, 1]]"));
+  const auto e = error_of(
+      edit("radii_of_gyration: [10, 20, 20]", "inertia: [[1, 2, 0], [2, 1, 0], [0, 0, 1]]"));
   EXPECT_EQ(e.where().key_path, "bodies[0].inertia");
   EXPECT_CONTAINS(e.expected(), "positive definite");
 }
@@ -549,10 +555,10 @@ TEST(CaseReaderErrors, MissingAnalysis) {
 }
 
 TEST(CaseReaderErrors, KeysForAnotherSpectrum) {
-  const std::string text = edit(
-      "  water_depth: 100\n",
-      "  water_depth: 100\n  waves:\n    spectrum: regular\n    height: 2\n    period: 10\n"
-      "    heading: 0\n    hs: 3\n");
+  const std::string text =
+      edit("  water_depth: 100\n",
+           "  water_depth: 100\n  waves:\n    spectrum: regular\n    height: 2\n    period: 10\n"
+           "    heading: 0\n    hs: 3\n");
   const auto e = error_of(text);
   EXPECT_EQ(e.where().line, line_of(text, "hs: 3"));
   EXPECT_EQ(e.where().key_path, "environment.waves.hs");
@@ -565,6 +571,22 @@ TEST(CaseReaderErrors, GammaOutOfRange) {
                                "heading: 0, gamma: 12}\n"));
   EXPECT_EQ(e.where().key_path, "environment.waves.gamma");
   EXPECT_EQ(e.expected(), "a number from 1 to 10");
+}
+
+TEST(CaseReaderErrors, GammaIsForJonswapOnly) {
+  const auto e = error_of(edit("  water_depth: 100\n",
+                               "  water_depth: 100\n  waves: {spectrum: pierson_moskowitz, hs: 5, "
+                               "tp: 10, heading: 0, gamma: 2}\n"));
+  EXPECT_EQ(e.where().key_path, "environment.waves.gamma");
+  EXPECT_CONTAINS(e.expected(), "gamma is JONSWAP's");
+}
+
+TEST(CaseReaderErrors, PeakOutsideTheFrequencyRange) {
+  const auto e = error_of(edit("  water_depth: 100\n",
+                               "  water_depth: 100\n  waves: {spectrum: jonswap, hs: 5, tp: 40, "
+                               "heading: 0}\n"));
+  EXPECT_EQ(e.where().key_path, "environment.waves.tp");
+  EXPECT_CONTAINS(e.expected(), "inside omega_min..omega_max (0.2 to 2 rad/s)");
 }
 
 TEST(CaseReaderErrors, CurrentDepthsNotIncreasing) {
@@ -591,18 +613,21 @@ TEST(CaseReaderErrors, TimeStepLongerThanDuration) {
 }
 
 TEST(CaseReaderErrors, LoadItemsHaveOneKnownKey) {
-  auto e = error_of(edit("    mass: 5.0e5\n", "    mass: 5.0e5\n    loads: [{constnt: [0, 0, 0, 0, 0, 0]}]\n"));
+  auto e = error_of(
+      edit("    mass: 5.0e5\n", "    mass: 5.0e5\n    loads: [{constnt: [0, 0, 0, 0, 0, 0]}]\n"));
   EXPECT_EQ(e.where().key_path, "bodies[1].loads[0].constnt");
   EXPECT_CONTAINS(e.expected(), "did you mean 'constant'?");
-  e = error_of(edit("    mass: 5.0e5\n",
-                    "    mass: 5.0e5\n    loads: [{constant: [0, 0, 0, 0, 0, 0], time_series: a.csv}]\n"));
+  e = error_of(
+      edit("    mass: 5.0e5\n",
+           "    mass: 5.0e5\n    loads: [{constant: [0, 0, 0, 0, 0, 0], time_series: a.csv}]\n"));
   EXPECT_EQ(e.where().key_path, "bodies[1].loads[0].time_series");
   EXPECT_CONTAINS(e.expected(), "one load per list item");
 }
 
 TEST(CaseReaderErrors, SpringBetweenTwoAnchors) {
-  const auto e = error_of(edit("a: {body: fpso, point: [-50, 0, 2]}", "a: {anchor: [0, 0, 0]}",
-                               edit("b: {body: shuttle, point: [50, 0, 2]}", "b: {anchor: [1, 0, 0]}")));
+  const auto e =
+      error_of(edit("a: {body: fpso, point: [-50, 0, 2]}", "a: {anchor: [0, 0, 0]}",
+                    edit("b: {body: shuttle, point: [50, 0, 2]}", "b: {anchor: [1, 0, 0]}")));
   EXPECT_EQ(e.where().key_path, "connections[0].b");
   EXPECT_EQ(e.found(), "two anchors");
 }
@@ -618,8 +643,8 @@ TEST(CaseReaderErrors, NotACaseFile) {
 
 TEST(CaseReaderErrors, WindTableWithYawMomentNeedsALength) {
   std::string text = read_text_file(kDataDir + "/full_case.yaml");
-  text = edit("      length: 310\n      table: coeffs/fpso-wind.csv", "      table: coeffs/fpso-wind.csv",
-              text);
+  text = edit("      length: 310\n      table: coeffs/fpso-wind.csv",
+              "      table: coeffs/fpso-wind.csv", text);
   const auto e = error_of(text);
   EXPECT_EQ(e.where().key_path, "bodies[0].wind");
   EXPECT_CONTAINS(e.expected(), "key 'length'");

@@ -38,7 +38,8 @@ class CsvReader : public ::testing::Test {
 };
 
 TEST_F(CsvReader, NumbersCommentsAndHeader) {
-  const auto p = write("# a comment\n\ntime, x , y\n0, 1.5, -2\n  # indented comment\n1,2e3,+3\r\n");
+  const auto p =
+      write("# a comment\n\ntime, x , y\n0, 1.5, -2\n  # indented comment\n1,2e3,+3\r\n");
   const CsvTable t = read_csv(p, 3);
   EXPECT_EQ(t.header, (std::vector<std::string>{"time", "x", "y"}));
   ASSERT_EQ(t.rows.size(), 2u);

@@ -9,7 +9,9 @@
 namespace floatsweep::io {
 namespace {
 
-YamlNode doc(const std::string& text) { return YamlNode(parse_yaml(text, "f.yaml"), "f.yaml", ""); }
+YamlNode doc(const std::string& text) {
+  return YamlNode(parse_yaml(text, "f.yaml"), "f.yaml", "");
+}
 
 core::InputError error_of(const std::function<void()>& f) {
   try {
@@ -64,6 +66,9 @@ TEST(YamlAccess, IntegersBoolsStringsEnums) {
   EXPECT_EQ(d.required_integer("n", 1), 25);
   EXPECT_EQ(d.integer_or("zz", 3, 0), 3);
   EXPECT_EQ(error_of([&] { d.required_integer("m", 0); }).expected(), "a whole number >= 0");
+  EXPECT_EQ(doc("n: 3000000000").integer_or("n", 1, 0, 4000000000LL), 3000000000LL);
+  EXPECT_EQ(error_of([&] { doc("n: 3000000000").integer_or("n", 1, 0); }).expected(),
+            "a whole number >= 0 and <= 2147483647");
   EXPECT_TRUE(d.bool_or("t", false));
   EXPECT_FALSE(d.bool_or("f", true));
   EXPECT_EQ(error_of([&] { d.bool_or("s", true); }).expected(), "true or false");
@@ -76,12 +81,12 @@ TEST(YamlAccess, IntegersBoolsStringsEnums) {
 }
 
 TEST(YamlAccess, VectorsAndMatrices) {
-  const YamlNode d = doc(
-      "v3: [1, 2, 3]\nv6: [1, 2, 3, 4, 5, 6]\nshort: [1, 2]\n"
-      "full:\n" +
-      std::string("  - [1, 0, 0, 0, 0, 0]\n  - [0, 2, 0, 0, 0, 0]\n  - [0, 0, 3, 0, 0, 7]\n") +
-      "  - [0, 0, 0, 4, 0, 0]\n  - [0, 0, 0, 0, 5, 0]\n  - [0, 0, 0, 0, 0, 6]\n"
-      "m3: [[1, 0, 0], [0, 2, 0], [0, 0, 3]]\nneg: [1, 1, -1, 1, 1, 1]\n");
+  const YamlNode d =
+      doc("v3: [1, 2, 3]\nv6: [1, 2, 3, 4, 5, 6]\nshort: [1, 2]\n"
+          "full:\n" +
+          std::string("  - [1, 0, 0, 0, 0, 0]\n  - [0, 2, 0, 0, 0, 0]\n  - [0, 0, 3, 0, 0, 7]\n") +
+          "  - [0, 0, 0, 4, 0, 0]\n  - [0, 0, 0, 0, 5, 0]\n  - [0, 0, 0, 0, 0, 6]\n"
+          "m3: [[1, 0, 0], [0, 2, 0], [0, 0, 3]]\nneg: [1, 1, -1, 1, 1, 1]\n");
   EXPECT_EQ(d.required_vec3("v3"), Vec3(1, 2, 3));
   EXPECT_DOUBLE_EQ(d.vec6_or("v6", Vec6::Zero())[5], 6.0);
   const auto e = error_of([&] { d.required_vec3("short", "m"); });
@@ -136,7 +141,9 @@ TEST(YamlAccess, ExactlyOneOf) {
   EXPECT_EQ(e.where().key_path, "body");
   EXPECT_EQ(e.found(), "both 'anchor' and 'body'");
   EXPECT_EQ(doc("{body: x}").exactly_one_of({"anchor", "body"}, "the end"), "body");
-  EXPECT_EQ(error_of([&] { doc("{q: 1}").exactly_one_of({"anchor", "body"}, "e"); }).found(),
+  EXPECT_EQ(error_of([&] {
+              doc("{q: 1}").exactly_one_of({"anchor", "body"}, "e");
+            }).found(),
             "nothing");
 }
 
@@ -153,7 +160,7 @@ TEST(YamlAccess, ClosestName) {
   EXPECT_EQ(closest_name("shutle", {"fpso", "shuttle"}), "shuttle");
   EXPECT_EQ(closest_name("Mass", {"mass"}), "mass");
   EXPECT_EQ(closest_name("zzz", {"fpso", "shuttle"}), "");
-  EXPECT_EQ(closest_name("x", {"y"}), "y");
+  EXPECT_EQ(closest_name("x", {"y"}), "");  // nothing of the word is left
 }
 
 }  // namespace

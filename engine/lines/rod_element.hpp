@@ -1,0 +1,149 @@
+#pragma once
+// One finite element of Garrett's extensible rod (theory-notes section 3), as a pure function
+// of its unknowns. Everything the line model assembles comes from here.
+//
+// ---------------------------------------------------------------- unknowns (15), in order
+//   0 x1   1 x1'   2 y1   3 y1'   4 z1   5 z1'   6 lambda1      node 1 (s = 0)
+//   7 lambda_mid                                               mid-element (s = L/2)
+//   8 x2   9 x2'  10 y2  11 y2'  12 z2  13 z2'  14 lambda2      node 2 (s = L)
+// (the FEAMooring order). A line of N_E elements numbers its 8 (N_E + 1) - 1 unknowns node by
+// node: node n starts at 8 n, the mid lambda of element e sits at 8 e + 7, and element e
+// touches the 15 consecutive unknowns 8 e ... 8 e + 14.
+// s is the UNSTRETCHED arc length (m); ' = d/ds, so |r'| = 1 + strain. Global axes, z up,
+// the mean free surface at z = 0 and the sea floor at z = -depth.
+//
+// ---------------------------------------------------------------- interpolation, xi = s / L
+//   r_i = A_l U_il, A = {1 - 3xi^2 + 2xi^3, L(xi - 2xi^2 + xi^3), 3xi^2 - 2xi^3, L(xi^3 - xi^2)}
+//   lambda = P_m lambda_m, P = {1 - 3xi + 2xi^2, 4xi(1 - xi), xi(2xi - 1)}
+//
+// ---------------------------------------------------------------- residual (sign convention)
+//   R_il = int [ EI r_i'' A_l'' + lambda r_i' A_l' + (M r_tt)_i A_l - q_i A_l ] ds
+//   G_m  = int P_m [ |r'| (1 - lambda / EA) - 1 ] ds
+// R is the weak form "internal minus external": at equilibrium the assembled R at an end node
+// equals the force (N) the support exerts ON the line there, so the line pulls its fairlead
+// with -R. The section force is lambda r' (B = 0), hence the TRUE tension T = lambda |r'|;
+// lambda is not the tension (it differs by the factor 1 + strain).
+//
+// ---------------------------------------------------------------- the constraint
+// Garrett's 1/2 (r'.r' - 1) = lambda / EA is a small-strain law. We impose instead the law
+// of the line, T = EA e with e = |r'| - 1 and T = lambda |r'|:
+//   (|r'| - 1) - lambda |r'| / EA = 0   <=>   g = |r'| (1 - lambda / EA) - 1 = 0,
+// weighted by P_m. Newton terms, with tau = r' / |r'| and d|r'| / dr' = tau:
+//   dG_m / dU_jk    =  int P_m (1 - lambda / EA) tau_j A_k' ds
+//   dG_m / dlambda_n = -int P_m P_n |r'| / EA ds
+//   dR_il / dlambda_n = int P_n r_i' A_l' ds      (unchanged from Garrett)
+// The tangent is not symmetric (dG/dU != (dR/dlambda)^T): assemble for a general solver.
+// Bending (EI) keeps Garrett's lambda = T - EI kappa^2 out of the law: exact for EI = 0.
+//
+// ---------------------------------------------------------------- loads q (N per m of s)
+//   weight:  -w e_z (wet weight w, N/m, per unstretched length)
+//   fluid inertia (Froude-Krylov + added mass, area A_c = pi d^2 / 4):
+//            rho_w A_c [(1 + Ca_n) N + (1 + Ca_t) tau tau^T] a_fluid,  N = I - tau tau^T
+//   added mass in M: M = m I + rho_w A_c [Ca_n N + Ca_t tau tau^T]
+//   drag (relative velocity v = u_fluid - r_t, v_n = N v, v_t = tau tau^T v):
+//            1/2 rho_w d Cd_n |v_n| v_n + 1/2 rho_w pi d Cd_t |v_t| v_t   (MoorDyn's convention)
+//   sea floor, penetration delta = -depth - z > 0, contact width d:
+//            e_z d (k delta - c z_t)          (k Pa/m, c Pa s/m; friction not implemented)
+// Hydrodynamic loads act per unstretched length (strain < a few per cent). Fluid kinematics
+// are given at the Gauss points and held fixed: their gradient is left out of dR/dU.
+//
+// ---------------------------------------------------------------- quadrature
+// 6-point Gauss-Legendre (exact to degree 11). The polynomial terms (K0, K1, M with constant
+// tau) need only 4 points; 6 is taken because |r'|, the drag and the sea-floor kink are not
+// polynomial and the element lengths are long (tens of metres), as in FEAMooring.
+
+#include <Eigen/Dense>
+#include <array>
+
+#include "engine/model/model.hpp"
+
+namespace floatsweep::engine::lines {
+
+inline constexpr int kElementDofs = 15;  ///< unknowns per element
+inline constexpr int kGaussPoints = 6;   ///< Gauss-Legendre points per element
+
+using Vec3 = Eigen::Vector3d;
+using ElementVector = Eigen::Matrix<double, kElementDofs, 1>;
+using ElementMatrix = Eigen::Matrix<double, kElementDofs, kElementDofs>;
+
+/// Element index of position component i (0 x, 1 y, 2 z) and Hermite function l (0 r(0),
+/// 1 r'(0), 2 r(L), 3 r'(L)).
+constexpr int position_index(int i, int l) { return (l < 2 ? 0 : 8) + 2 * i + (l % 2); }
+/// Element index of lambda at P-node m (0 node 1, 1 mid, 2 node 2).
+constexpr int lambda_index(int m) { return m == 0 ? 6 : (m == 1 ? 7 : 14); }
+
+/// Section and hydrodynamic properties of a rod (one line type in water).
+struct RodProperties {
+  double ea_n = 0.0;                  ///< axial stiffness EA, N (> 0)
+  double ei_n_m2 = 0.0;               ///< bending stiffness EI, N m^2 (>= 0)
+  double mass_per_length_kg_m = 0.0;  ///< dry mass per unstretched length, kg/m
+  double wet_weight_n_m = 0.0;        ///< weight minus buoyancy per unstretched length, N/m
+  double diameter_m = 0.0;            ///< hydrodynamic (volume-equivalent) diameter, m
+  double cd_normal = 0.0;             ///< drag coefficient on d, normal flow (-)
+  double cd_tangential = 0.0;         ///< drag coefficient on pi d, axial flow (-)
+  double ca_normal = 0.0;             ///< added-mass coefficient, normal (-)
+  double ca_tangential = 0.0;         ///< added-mass coefficient, axial (-)
+  double water_density_kg_m3 = 1025.0;
+};
+
+/// Rod properties of a line type: wet weight from the type when given, else
+/// (m - rho_w pi d^2 / 4) g. Throws std::invalid_argument for EA <= 0, EI < 0, d <= 0.
+RodProperties rod_properties(const model::LineType& type, double water_density_kg_m3,
+                             double gravity_m_s2);
+
+/// The sea floor as an elastic foundation under the plane z = -depth_m.
+struct SeabedContact {
+  bool enabled = true;
+  double depth_m = 0.0;             ///< water depth, m (floor at z = -depth_m)
+  double stiffness_pa_per_m = 0.0;  ///< per unit contact area (diameter x length), Pa/m
+  double damping_pa_s_per_m = 0.0;  ///< per unit contact area, Pa s/m
+  double friction = 0.0;            ///< Coulomb coefficient: only 0 is implemented
+};
+
+/// Fluid velocity (m/s) and acceleration (m/s^2) at the element's Gauss points, global axes.
+/// Value-initialised: still water.
+struct FluidAtGauss {
+  std::array<Vec3, kGaussPoints> velocity{};
+  std::array<Vec3, kGaussPoints> acceleration{};
+};
+
+/// The element's unknowns U (m, -, N), their rates and second rates.
+struct ElementState {
+  ElementVector u = ElementVector::Zero();
+  ElementVector u_dot = ElementVector::Zero();
+  ElementVector u_ddot = ElementVector::Zero();
+};
+
+/// Residual and tangents. The full residual is residual_static + residual_dynamic and
+/// dR/dU = stiffness_static + stiffness_dynamic. Units per row: position rows N, tangent rows
+/// N m, constraint rows m.
+struct ElementOutput {
+  ElementVector residual_static;   ///< internal forces, weight, floor spring; constraint G
+  ElementVector residual_dynamic;  ///< inertia, added mass, fluid inertia, drag, floor damper
+  ElementMatrix stiffness_static;  ///< d residual_static / dU
+  ElementMatrix stiffness_dynamic;  ///< d residual_dynamic / dU (through tau)
+  ElementMatrix damping;           ///< d residual / dU_dot
+  ElementMatrix mass;              ///< d residual / dU_ddot
+  double tension_start_n = 0.0;    ///< true tension lambda |r'| at s = 0, N
+  double tension_end_n = 0.0;      ///< true tension lambda |r'| at s = L, N
+};
+
+/// Gauss abscissae xi in (0, 1) and weights (summing to 1).
+const std::array<double, kGaussPoints>& gauss_xi();
+const std::array<double, kGaussPoints>& gauss_weights();
+
+/// Global positions (m) of the Gauss points, for evaluating the fluid kinematics.
+std::array<Vec3, kGaussPoints> gauss_positions(double length_m, const ElementVector& u);
+
+/// Position r (m) and tangent r' at xi in [0, 1] of an element of length length_m.
+Vec3 element_position(double length_m, const ElementVector& u, double xi);
+Vec3 element_tangent(double length_m, const ElementVector& u, double xi);
+
+/// Evaluates one element of unstretched length length_m (> 0). fluid == nullptr: still water.
+/// dynamics == false: the dynamic residual and the damping/mass/dynamic-stiffness tangents
+/// are left zero (statics). Throws std::invalid_argument for a non-zero friction.
+ElementOutput rod_element(double length_m, const RodProperties& rod, const SeabedContact& seabed,
+                          const ElementState& state, const FluidAtGauss* fluid = nullptr,
+                          bool dynamics = true);
+
+}  // namespace floatsweep::engine::lines
