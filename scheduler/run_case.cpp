@@ -82,8 +82,8 @@ RunOutcome run_case(const model::Case& c, const RunOptions& options) {
     out.timing.integration_s = seconds_since(t1);
     out.timing.steps = td.steps;
     out.timing.newton_iterations = td.newton_iterations;
-    dt_out = c.analysis.output_interval_s > 0.0 ? c.analysis.output_interval_s
-                                                : c.analysis.time_step_s;
+    dt_out =
+        c.analysis.output_interval_s > 0.0 ? c.analysis.output_interval_s : c.analysis.time_step_s;
     if (td.failure) {
       out.results.status = core::CaseStatus::failed;
       out.results.error = td.failure->what();

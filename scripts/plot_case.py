@@ -59,7 +59,10 @@ def time_series_panels(case):
             units = units[:1] * ncols
         by_unit = {}
         for col, (name, unit) in enumerate(zip(names, units)):
-            by_unit.setdefault(unit, []).append((name, values[:, col]))
+            column = values[:, col]
+            if column.size and np.all(column == column[0]):
+                continue  # a fixed DOF or an idle channel: nothing to see
+            by_unit.setdefault(unit, []).append((name, column))
         for unit, lines in by_unit.items():
             panels.append(("%s [%s]" % (path, unit) if unit else path, lines, time))
     return panels
@@ -76,6 +79,8 @@ def spectrum_panels(case):
         parent, _, leaf = path.rpartition("/")
         unit = text(grp["density"].attrs.get("units", ""))
         density = np.asarray(grp["density"][()], dtype=float)
+        if not np.any(density > 0):
+            continue  # a constant channel has no spectrum to show
         density[density <= 0] = np.nan  # a log axis cannot show zeros
         key = (parent, unit)
         groups.setdefault(key, []).append((leaf, grp["frequency"][()], density))
@@ -117,6 +122,17 @@ def draw_spectra(panels, title, filename):
             few = len(frequency) < 50  # a short spectrum is unreadable without markers
             ax.plot(frequency, density, linewidth=0.9, label=label, marker="." if few else None)
         ax.set_yscale("log")
+        # Show the band that holds the energy: up to where the density has fallen 1e8 below
+        # its peak (three times further, at most the Nyquist frequency).
+        top = 0.0
+        for _, frequency, density in lines:
+            peak = np.nanmax(density)
+            live = frequency[np.nan_to_num(density) > 1e-8 * peak]
+            if live.size:
+                top = max(top, live[-1])
+        if top > 0:
+            ax.set_xlim(0, min(3 * top, max(l[1][-1] for l in lines)))
+            ax.set_ylim(bottom=1e-9 * max(np.nanmax(l[2]) for l in lines))
         ax.set_ylabel(name, fontsize=8)
         ax.set_xlabel("ω [rad/s]")
         ax.grid(True, which="both", alpha=0.3)

@@ -16,7 +16,7 @@ struct StaticOptions {
 };
 
 struct StaticResult {
-  core::VecX q;                      ///< equilibrium coordinates (m, rad)
+  core::VecX q;  ///< equilibrium coordinates (m, rad)
   int iterations = 0;
   double scaled_residual = 0.0;
   std::vector<std::string> neutral;  ///< coordinates held because nothing restores them

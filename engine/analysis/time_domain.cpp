@@ -12,9 +12,8 @@ TimeDomainResult run_time_domain(const system::System& sys, const model::Analysi
   TimeDomainResult out;
   const double h = analysis.time_step_s;
   const long n_steps = std::lround(analysis.duration_s / h);
-  const long every =
-      std::max(1L, analysis.output_interval_s > 0.0 ? std::lround(analysis.output_interval_s / h)
-                                                    : 1L);
+  const long every = std::max(
+      1L, analysis.output_interval_s > 0.0 ? std::lround(analysis.output_interval_s / h) : 1L);
   time::StepperOptions opts;
   opts.rho_infinity = analysis.rho_infinity;
   opts.tolerance = analysis.newton_tolerance;

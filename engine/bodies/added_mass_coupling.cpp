@@ -14,9 +14,9 @@ AddedMassCoupling::AddedMassCoupling(std::string name, int offset_a, int offset_
                                      const core::Mat6& a_ab)
     : name_(std::move(name)), offset_a_(offset_a), offset_b_(offset_b), a_ab_(a_ab) {}
 
-Eigen::Matrix<double, 12, 1> AddedMassCoupling::forces(const Eigen::Matrix<double, 12, 1>& q,
-                                                       const Eigen::Matrix<double, 12, 1>& v,
-                                                       const Eigen::Matrix<double, 12, 1>& a) const {
+Eigen::Matrix<double, 12, 1> AddedMassCoupling::forces(
+    const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& v,
+    const Eigen::Matrix<double, 12, 1>& a) const {
   const BodyVelocityMap ma = body_velocity_map(q.head<6>(), v.head<6>());
   const BodyVelocityMap mb = body_velocity_map(q.tail<6>(), v.tail<6>());
   const core::Vec6 nudot_a = ma.J * a.head<6>() + ma.jdot_qdot;

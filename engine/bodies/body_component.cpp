@@ -6,7 +6,9 @@
 namespace floatsweep::engine::bodies {
 namespace {
 
-core::Vec6 segment6(const core::VecX& x, int offset) { return x.segment<6>(offset); }
+core::Vec6 segment6(const core::VecX& x, int offset) {
+  return x.segment<6>(offset);
+}
 
 // Relative step for the finite-difference tangents of the (small) velocity- and
 // angle-dependent inertial terms; the residual itself is exact.
@@ -101,8 +103,8 @@ void BodyComponent::add_restoring(const system::State& s, system::Assembly& out)
 
 void BodyComponent::add_loads(const system::State& s, system::Assembly& out) const {
   if (loads_.empty()) return;
-  const core::Vec6 load = s.statics ? loads::total_load(loads_, 0.0, 0.0)
-                                    : loads::total_load(loads_, s.t_s, s.ramp);
+  const core::Vec6 load =
+      s.statics ? loads::total_load(loads_, 0.0, 0.0) : loads::total_load(loads_, s.t_s, s.ramp);
   const Pose pose = make_pose(segment6(s.q, offset_));
   core::Vec6 generalised;
   generalised.head<3>() = load.head<3>();

@@ -26,8 +26,7 @@ core::Mat6 point_hessian(const Pose& pose, const core::Vec3& p, const core::Vec3
 }
 
 core::Vec3 generalised_moment(const Pose& pose, const core::Vec3& m_global) {
-  const Mat3 e_global =
-      pose.rot.R * body_rate_matrix(EulerAngles{pose.q(3), pose.q(4), pose.q(5)});
+  const Mat3 e_global = pose.rot.R * body_rate_matrix(EulerAngles{pose.q(3), pose.q(4), pose.q(5)});
   return e_global.transpose() * m_global;
 }
 

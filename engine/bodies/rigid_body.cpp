@@ -32,8 +32,8 @@ BodyVelocityMap body_velocity_map(const core::Vec6& q, const core::Vec6& qdot) {
   return map;
 }
 
-core::Vec6 inertial_force(const core::Mat6& mass_body, const core::Vec6& q,
-                          const core::Vec6& qdot, const core::Vec6& qddot) {
+core::Vec6 inertial_force(const core::Mat6& mass_body, const core::Vec6& q, const core::Vec6& qdot,
+                          const core::Vec6& qddot) {
   const BodyVelocityMap map = body_velocity_map(q, qdot);
   const core::Vec6 nu = map.J * qdot;
   const core::Vec6 nudot = map.J * qddot + map.jdot_qdot;

@@ -25,8 +25,8 @@ struct BodyVelocityMap {
 BodyVelocityMap body_velocity_map(const core::Vec6& q, const core::Vec6& qdot);
 
 /// Generalised inertial force J^T (M_b nudot + gyroscopic terms) (N, N m).
-core::Vec6 inertial_force(const core::Mat6& mass_body, const core::Vec6& q,
-                          const core::Vec6& qdot, const core::Vec6& qddot);
+core::Vec6 inertial_force(const core::Mat6& mass_body, const core::Vec6& q, const core::Vec6& qdot,
+                          const core::Vec6& qddot);
 
 /// Kinetic energy 1/2 nu^T M_b nu (J).
 double kinetic_energy(const core::Mat6& mass_body, const core::Vec6& q, const core::Vec6& qdot);

@@ -22,7 +22,7 @@ struct EulerAngles {
 /// R and its first and second derivatives with respect to (roll, pitch, yaw).
 struct RotationDerivatives {
   Mat3 R;
-  std::array<Mat3, 3> dR;                 ///< dR/d(angle_i)
+  std::array<Mat3, 3> dR;                  ///< dR/d(angle_i)
   std::array<std::array<Mat3, 3>, 3> d2R;  ///< d2R/d(angle_i)d(angle_j), symmetric in i, j
 };
 

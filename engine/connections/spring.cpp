@@ -59,8 +59,8 @@ void Spring::assemble(const system::State& s, system::Assembly& out) const {
   const core::Vec3 f = t * e;
   const core::Mat3 proj = core::Mat3::Identity() - e * e.transpose();
   // dF/dd and dF/dw, d = r_b - r_a, w = rdot_b - rdot_a.
-  const core::Mat3 df_dd = e * (k_n_m_ * e + c_n_s_m_ * proj * w / length).transpose() +
-                           (t / length) * proj;
+  const core::Mat3 df_dd =
+      e * (k_n_m_ * e + c_n_s_m_ * proj * w / length).transpose() + (t / length) * proj;
   const core::Mat3 df_dw = c_n_s_m_ * e * e.transpose();
 
   // Residual = -generalised applied force: end a gets -G_a^T F, end b gets +G_b^T F.

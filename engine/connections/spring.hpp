@@ -31,9 +31,9 @@ class Spring : public system::Component {
 
  private:
   struct EndKinematics {
-    core::Vec3 r;       ///< global position, m
-    core::Vec3 rdot;    ///< global velocity, m/s
-    core::Mat36 g;      ///< d r / d q_body (zero for a fixed point)
+    core::Vec3 r;     ///< global position, m
+    core::Vec3 rdot;  ///< global velocity, m/s
+    core::Mat36 g;    ///< d r / d q_body (zero for a fixed point)
   };
   EndKinematics end(const SpringEnd& e, const core::VecX& q, const core::VecX& v) const;
 

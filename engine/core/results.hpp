@@ -15,7 +15,7 @@ struct Statistics {
   double min = 0.0;
   double max = 0.0;
   double skewness = 0.0;
-  double kurtosis = 0.0;  ///< not excess: 3 for a Gaussian
+  double kurtosis = 0.0;                  ///< not excess: 3 for a Gaussian
   double zero_upcrossing_period_s = 0.0;  ///< mean period of up-crossings of the mean; NaN if < 2
   std::size_t samples = 0;
 };
@@ -52,7 +52,7 @@ struct CaseResults {
   std::string error;  ///< empty when done
   double wall_time_s = 0.0;
   std::map<std::string, std::string> parameters;  ///< campaign parameters (name -> value)
-  std::string input_yaml;  ///< the case YAML as it was run
+  std::string input_yaml;                         ///< the case YAML as it was run
   std::vector<double> time_s;
   std::vector<Dataset> datasets;
   std::vector<ChannelSummary> channels;

@@ -21,7 +21,7 @@ using Mat3 = Eigen::Matrix3d;
 using Mat6 = Eigen::Matrix<double, 6, 6>;
 
 /// Body DOF order everywhere: surge, sway, heave, roll, pitch, yaw.
-inline constexpr std::array<const char*, 6> kDofNames = {"surge", "sway", "heave",
+inline constexpr std::array<const char*, 6> kDofNames = {"surge", "sway",  "heave",
                                                          "roll",  "pitch", "yaw"};
 
 // ---------------------------------------------------------------- environment
@@ -45,7 +45,7 @@ enum class WindSpectrum { none, api, npd, constant };
 
 struct Wind {
   WindSpectrum spectrum = WindSpectrum::none;
-  double speed_m_s = 0.0;            ///< 1-hour mean speed at reference_height_m
+  double speed_m_s = 0.0;  ///< 1-hour mean speed at reference_height_m
   double reference_height_m = 10.0;
   double heading_deg = 0.0;
   std::uint64_t seed = 1;
@@ -81,7 +81,7 @@ struct Environment {
 // ---------------------------------------------------------------- hydrodynamic data
 struct HydroSet {
   std::string name;
-  std::string wamit_path;     ///< resolved against the case file's folder, no extension
+  std::string wamit_path;       ///< resolved against the case file's folder, no extension
   double length_scale_m = 1.0;  ///< WAMIT ULEN
   core::SourceLocation where;
 };
@@ -94,10 +94,10 @@ struct HullLoad {
   HullLoadModel model = HullLoadModel::none;
   double frontal_area_m2 = 0.0;
   double lateral_area_m2 = 0.0;
-  double length_m = 0.0;  ///< Lpp, for current tables and the yaw-moment arm
-  double draft_m = 0.0;   ///< T, for current tables
-  std::string table_path;  ///< resolved; CSV columns angle_deg, cx, cy, cmz
-  double coefficient = 0.0;  ///< `coefficient` model: F = c V^2, N s^2/m^2
+  double length_m = 0.0;         ///< Lpp, for current tables and the yaw-moment arm
+  double draft_m = 0.0;          ///< T, for current tables
+  std::string table_path;        ///< resolved; CSV columns angle_deg, cx, cy, cmz
+  double coefficient = 0.0;      ///< `coefficient` model: F = c V^2, N s^2/m^2
   Vec3 centre_m = Vec3::Zero();  ///< point of action, body axes
 };
 
@@ -106,12 +106,12 @@ enum class AppliedLoadKind { constant, harmonic, time_series };
 /// A load at the body's reference point, global axes: N and N·m.
 struct AppliedLoad {
   AppliedLoadKind kind = AppliedLoadKind::constant;
-  Vec6 value = Vec6::Zero();      ///< constant: the load; harmonic: the amplitude
-  double period_s = 0.0;          ///< harmonic
-  double phase_rad = 0.0;         ///< harmonic: a cos(2 pi t / T + phase)
-  std::vector<double> time_s;     ///< time series, strictly increasing
-  std::vector<Vec6> series;       ///< time series values, one per time
-  std::string source_path;        ///< time series CSV (for messages)
+  Vec6 value = Vec6::Zero();   ///< constant: the load; harmonic: the amplitude
+  double period_s = 0.0;       ///< harmonic
+  double phase_rad = 0.0;      ///< harmonic: a cos(2 pi t / T + phase)
+  std::vector<double> time_s;  ///< time series, strictly increasing
+  std::vector<Vec6> series;    ///< time series values, one per time
+  std::string source_path;     ///< time series CSV (for messages)
   core::SourceLocation where;
 };
 
@@ -126,7 +126,7 @@ struct Body {
   std::string name;
   HydroRef hydro;
   double mass_kg = 0.0;
-  Vec3 cog_m = Vec3::Zero();  ///< body axes, relative to the reference point
+  Vec3 cog_m = Vec3::Zero();              ///< body axes, relative to the reference point
   Mat3 inertia_cog_kg_m2 = Mat3::Zero();  ///< about the cog, body axes (from radii or matrix)
   Vec6 position = Vec6::Zero();  ///< initial x y z (m) roll pitch yaw (rad), reference point
   HydrostaticsSource hydrostatics = HydrostaticsSource::none;
@@ -137,8 +137,8 @@ struct Body {
   HullLoad wind;
   HullLoad current;
   std::array<bool, 6> fixed_dofs{};  ///< true: the DOF stays at its initial value
-  Mat6 added_mass = Mat6::Zero();   ///< constant, body axes, about the reference point
-  Mat6 stiffness = Mat6::Zero();    ///< extra linear stiffness on the generalised coordinates
+  Mat6 added_mass = Mat6::Zero();    ///< constant, body axes, about the reference point
+  Mat6 stiffness = Mat6::Zero();     ///< extra linear stiffness on the generalised coordinates
   std::vector<AppliedLoad> loads;
   core::SourceLocation where;
 };
@@ -233,10 +233,10 @@ struct Analysis {
   WaveDrift wave_drift = WaveDrift::none;
   // decay
   std::string decay_body;
-  int decay_dof = 0;             ///< 0..5
-  double decay_offset = 0.0;     ///< m, or rad for rotations
+  int decay_dof = 0;          ///< 0..5
+  double decay_offset = 0.0;  ///< m, or rad for rotations
   // integrator and Newton (case-file extensions, see docs/usage.md)
-  double rho_infinity = 1.0;     ///< generalised-alpha spectral radius; 1 = trapezoidal
+  double rho_infinity = 1.0;       ///< generalised-alpha spectral radius; 1 = trapezoidal
   double newton_tolerance = 1e-8;  ///< relative residual
   int newton_max_iterations = 25;
   core::SourceLocation where;

@@ -18,7 +18,7 @@ struct State {
   const core::VecX& v;  ///< their rates (m/s, rad/s)
   const core::VecX& a;  ///< their second derivatives (m/s^2, rad/s^2)
   double t_s = 0.0;
-  double ramp = 1.0;    ///< 0..1, multiplies the varying part of the loads
+  double ramp = 1.0;  ///< 0..1, multiplies the varying part of the loads
   bool statics = false;
 };
 

@@ -64,8 +64,8 @@ void System::assemble(const State& s, Assembly& out) const {
 System build_system(const model::Case& c) {
   check_supported(c);
   System sys;
-  const double duration = c.analysis.type == model::AnalysisType::statics ? 0.0
-                                                                         : c.analysis.duration_s;
+  const double duration =
+      c.analysis.type == model::AnalysisType::statics ? 0.0 : c.analysis.duration_s;
   std::map<std::string, int> offset_of;
   const int n = 6 * static_cast<int>(c.bodies.size());
   sys.q0_ = core::VecX::Zero(n);
@@ -74,7 +74,8 @@ System build_system(const model::Case& c) {
     const int offset = 6 * static_cast<int>(i);
     offset_of[b.name] = offset;
     for (int k = 0; k < 6; ++k) {
-      sys.dof_names_.push_back("body " + b.name + " " + model::kDofNames[static_cast<std::size_t>(k)]);
+      sys.dof_names_.push_back("body " + b.name + " " +
+                               model::kDofNames[static_cast<std::size_t>(k)]);
       sys.fixed_.push_back(b.fixed_dofs[static_cast<std::size_t>(k)]);
     }
     sys.q0_.segment<6>(offset) = b.position;

@@ -90,15 +90,15 @@ int GeneralizedAlpha::step(Kinematics& s, double h) {
       return it;
     }
     if (it == options_.max_iterations) break;
-    const core::MatX tangent = (1.0 - am) * da_dq * assembly_.M +
-                               (1.0 - af) * dv_dq * assembly_.C + (1.0 - af) * assembly_.K;
+    const core::MatX tangent = (1.0 - am) * da_dq * assembly_.M + (1.0 - af) * dv_dq * assembly_.C +
+                               (1.0 - af) * assembly_.K;
     if (auto bad = solver_.factor(tangent, sys_.fixed())) {
       throw core::NumericalError(s.t_s + h, sys_.dof_name(*bad), "singular Newton matrix");
     }
     const core::VecX dq = solver_.solve(assembly_.residual);
-    last_step = (dq.cwiseAbs().array() /
-                 (q.cwiseAbs().array() + (q - q_n).cwiseAbs().array() + 1e-300))
-                    .maxCoeff();
+    last_step =
+        (dq.cwiseAbs().array() / (q.cwiseAbs().array() + (q - q_n).cwiseAbs().array() + 1e-300))
+            .maxCoeff();
     q -= dq;
   }
   std::ostringstream detail;

@@ -5,7 +5,8 @@
 //   R(q_{n+1-af}, v_{n+1-af}, a_{n+1-am}, t_{n+1-af}) = 0,  x_{n+1-a} = (1-a) x_{n+1} + a x_n,
 // with Newmark's relations for v_{n+1}, a_{n+1} and, from the spectral radius at infinite
 // frequency rho_inf in [0, 1]:
-//   am = (2 rho - 1)/(rho + 1), af = rho/(rho + 1), gamma = 1/2 - am + af, beta = (1 - am + af)^2/4.
+//   am = (2 rho - 1)/(rho + 1), af = rho/(rho + 1), gamma = 1/2 - am + af, beta = (1 - am +
+//   af)^2/4.
 // Contract: second-order accurate for every rho_inf; unconditionally stable for linear
 // systems; rho_inf = 1 is the trapezoidal rule (Newmark average acceleration, no numerical
 // damping, energy conserving for linear systems); smaller rho_inf damps the highest

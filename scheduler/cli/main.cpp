@@ -10,8 +10,9 @@
 namespace cli = floatsweep::scheduler::cli;
 
 int main(int argc, char** argv) {
-  CLI::App app{"FloatSweep: coupled time-domain analysis of floating bodies, moorings and "
-               "hawsers, and campaigns of such runs"};
+  CLI::App app{
+      "FloatSweep: coupled time-domain analysis of floating bodies, moorings and "
+      "hawsers, and campaigns of such runs"};
   app.set_version_flag("--version", std::string("floatsweep ") + cli::version());
   app.require_subcommand(1);
 
@@ -52,7 +53,8 @@ int main(int argc, char** argv) {
   }
 
   if (*run_cmd) return cli::guarded([&] { return cli::run_command(run); });
-  if (*static_cmd) return cli::guarded([&] { return cli::static_command(static_case, static_json); });
+  if (*static_cmd)
+    return cli::guarded([&] { return cli::static_command(static_case, static_json); });
   if (*summary_cmd) {
     return cli::guarded([&] { return cli::summary_command(summary_file, summary_json); });
   }

@@ -28,8 +28,8 @@ void ProgressMeter::update(double t_s, double t_end_s) {
   printed_ = true;
   const double rtf = elapsed > 0.0 ? t_s / elapsed : 0.0;
   const double eta = rtf > 0.0 ? (t_end_s - t_s) / rtf : 0.0;
-  std::fprintf(stderr, "%s%s: t = %.1f / %.1f s, %.0fx real time, ETA %.0f s%s",
-               tty_ ? "\r" : "", label_.c_str(), t_s, t_end_s, rtf, eta, tty_ ? "   " : "\n");
+  std::fprintf(stderr, "%s%s: t = %.1f / %.1f s, %.0fx real time, ETA %.0f s%s", tty_ ? "\r" : "",
+               label_.c_str(), t_s, t_end_s, rtf, eta, tty_ ? "   " : "\n");
   std::fflush(stderr);
 }
 

@@ -26,9 +26,8 @@ void print_profile(const model::Case& c, const RunTiming& t, double write_s) {
   io::JsonWriter j;
   j.begin_object();
   j.key("case").string(c.name);
-  j.key("simulated_s").number(c.analysis.type == model::AnalysisType::statics
-                                  ? 0.0
-                                  : c.analysis.duration_s);
+  j.key("simulated_s")
+      .number(c.analysis.type == model::AnalysisType::statics ? 0.0 : c.analysis.duration_s);
   j.key("wall_s").number(t.total_s + write_s);
   j.key("statics_s").number(t.statics_s);
   j.key("integration_s").number(t.integration_s);
@@ -50,8 +49,9 @@ int run_command(const RunArgs& args) {
   options.progress = [&](double t, double t_end) { meter.update(t, t_end); };
   RunOutcome outcome = run_case(c, options);
   for (const auto& n : outcome.statics.neutral) {
-    if (!args.quiet) std::cerr << "floatsweep: note: " << n << " has no restoring; held at "
-                               << "its initial value in the static equilibrium\n";
+    if (!args.quiet)
+      std::cerr << "floatsweep: note: " << n << " has no restoring; held at "
+                << "its initial value in the static equilibrium\n";
   }
   const auto t0 = std::chrono::steady_clock::now();
   try {

@@ -50,15 +50,17 @@ int static_command(const std::string& case_path, bool json) {
               result.iterations);
   for (const auto* b : sys.bodies()) {
     const core::Vec6 p = position_in_degrees(result.q, b->offset());
-    std::printf("  body %-16s x %10.4f m  y %10.4f m  z %10.4f m  roll %8.4f  pitch %8.4f  "
-                "yaw %9.4f deg\n",
-                b->name().c_str(), p(0), p(1), p(2), p(3), p(4), p(5));
+    std::printf(
+        "  body %-16s x %10.4f m  y %10.4f m  z %10.4f m  roll %8.4f  pitch %8.4f  "
+        "yaw %9.4f deg\n",
+        b->name().c_str(), p(0), p(1), p(2), p(3), p(4), p(5));
   }
   for (const auto* s : sys.springs()) {
     std::printf("  connection %-10s tension %14.6g N\n", s->name().c_str(),
                 s->tension(result.q, zero));
   }
-  for (const auto& n : result.neutral) std::printf("  note: %s has no restoring; held\n", n.c_str());
+  for (const auto& n : result.neutral)
+    std::printf("  note: %s has no restoring; held\n", n.c_str());
   return kOk;
 }
 

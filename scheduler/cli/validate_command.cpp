@@ -13,8 +13,7 @@ int validate_command(const std::string& path) {
   // would reject.
   const auto sys = engine::system::build_system(c);
   std::cout << path << ": ok (" << c.bodies.size() << " bodies, " << c.connections.size()
-            << " connections, " << c.lines.size() << " lines, " << sys.size()
-            << " unknowns)\n";
+            << " connections, " << c.lines.size() << " lines, " << sys.size() << " unknowns)\n";
   return kOk;
 }
 

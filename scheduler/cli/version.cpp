@@ -2,6 +2,8 @@
 
 namespace floatsweep::scheduler::cli {
 
-const char* version() { return FLOATSWEEP_VERSION; }
+const char* version() {
+  return FLOATSWEEP_VERSION;
+}
 
 }  // namespace floatsweep::scheduler::cli

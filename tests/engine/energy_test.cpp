@@ -124,8 +124,7 @@ TEST(Energy, NonlinearSpinningBodyErrorFallsAsStepSquared) {
               drift[0], drift[1], drift[2]);
   EXPECT_LT(drift[0], 1e-3);
   for (std::size_t i = 1; i < drift.size(); ++i) {
-    EXPECT_NEAR(std::log2(drift[i - 1] / drift[i]), 2.0, 0.3)
-        << drift[i - 1] << " -> " << drift[i];
+    EXPECT_NEAR(std::log2(drift[i - 1] / drift[i]), 2.0, 0.3) << drift[i - 1] << " -> " << drift[i];
   }
 }
 

@@ -1,12 +1,13 @@
 // Rigid-body kinematics at large yaw. References: properties of rotations (orthonormal, det 1,
 // composition), finite differences of the position map for its Jacobian and Hessian, and the
 // definition of angular velocity (R^T dR/dt = [omega_b]x).
+#include "engine/bodies/kinematics.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
 
-#include "engine/bodies/kinematics.hpp"
 #include "engine/bodies/rotation.hpp"
 
 namespace fb = floatsweep::engine::bodies;
@@ -44,7 +45,8 @@ TEST(Kinematics, NinetyDegreesOfYawAndBackMovesPointsAsARigidBody) {
     const auto pose = fb::make_pose(q);
     for (std::size_t i = 0; i < points.size(); ++i) {
       for (std::size_t j = i + 1; j < points.size(); ++j) {
-        const double d = (fb::point_position(pose, points[i]) - fb::point_position(pose, points[j])).norm();
+        const double d =
+            (fb::point_position(pose, points[i]) - fb::point_position(pose, points[j])).norm();
         EXPECT_NEAR(d, (points[i] - points[j]).norm(), 1e-10);
       }
     }
@@ -70,8 +72,9 @@ TEST(Kinematics, JacobianAndHessianMatchFiniteDifferences) {
     const auto pp = fb::make_pose(qp), pm = fb::make_pose(qm);
     const Vec3 fd = (fb::point_position(pp, p) - fb::point_position(pm, p)) / (2 * eps);
     EXPECT_LT((fd - g.col(k)).norm(), 1e-6 * (1.0 + g.col(k).norm()));
-    const Vec6 fd_h = (fb::point_jacobian(pp, p).transpose() * f -
-                       fb::point_jacobian(pm, p).transpose() * f) / (2 * eps);
+    const Vec6 fd_h =
+        (fb::point_jacobian(pp, p).transpose() * f - fb::point_jacobian(pm, p).transpose() * f) /
+        (2 * eps);
     EXPECT_LT((fd_h - h.col(k)).norm(), 1e-5 * (1.0 + h.norm()));
   }
 }

@@ -44,7 +44,8 @@ bodies:
 connections:
   - {name: s, kind: spring, a: {body: b, point: [50, 0, 0]}, b: {anchor: [550, 0, 0]},
      stiffness: 2.0e4, unstretched_length: 450}
-analysis: )" + analysis + "\n";
+analysis: )" +
+         analysis + "\n";
 }
 
 TEST(LargeYaw, StaticEquilibriumMatchesHandGeometry) {
@@ -68,8 +69,8 @@ TEST(LargeYaw, StaticEquilibriumMatchesHandGeometry) {
 TEST(LargeYaw, NinetyDegreeDecayKeepsThePointOnTheBody) {
   // Released at rest from 90 degrees of yaw with no applied moment: the spring swings the
   // body back through zero. The recorded tension must be the hand geometry's at every yaw.
-  const auto c = fs::testing::case_from_yaml(
-      yaw_case(0.0, "{type: decay, body: b, dof: yaw, offset: 90, duration: 400, time_step: 0.05}"));
+  const auto c = fs::testing::case_from_yaml(yaw_case(
+      0.0, "{type: decay, body: b, dof: yaw, offset: 90, duration: 400, time_step: 0.05}"));
   const auto sys = fs::engine::system::build_system(c);
   const auto eq = fs::engine::analysis::solve_statics(sys, sys.initial_q());
   fs::engine::analysis::Recorder rec(sys);

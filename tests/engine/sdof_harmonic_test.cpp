@@ -16,11 +16,11 @@
 
 namespace {
 
-constexpr double kM = 1.0e6;      // kg
-constexpr double kK = 4.0e5;      // N/m: natural period 2 pi sqrt(m/k) = 9.93 s
-constexpr double kC = 1.2e5;      // N s/m: 9.5 % of critical
-constexpr double kF = 2.0e5;      // N
-constexpr double kPeriod = 8.0;   // s
+constexpr double kM = 1.0e6;     // kg
+constexpr double kK = 4.0e5;     // N/m: natural period 2 pi sqrt(m/k) = 9.93 s
+constexpr double kC = 1.2e5;     // N s/m: 9.5 % of critical
+constexpr double kF = 2.0e5;     // N
+constexpr double kPeriod = 8.0;  // s
 
 std::string sdof_case(double dt, double duration, double rho_inf, double ramp) {
   char buf[2048];
@@ -116,8 +116,8 @@ TEST_P(SdofOrder, HalvingTheStepQuartersTheError) {
     const double order = std::log2(errors[i - 1] / errors[i]);
     std::printf("rho_inf %.1f: max error %.3e m -> %.3e m, order %.3f\n", rho, errors[i - 1],
                 errors[i], order);
-    EXPECT_NEAR(order, 2.0, 0.15) << "rho_inf = " << rho << ", errors " << errors[i - 1]
-                                  << " -> " << errors[i];
+    EXPECT_NEAR(order, 2.0, 0.15) << "rho_inf = " << rho << ", errors " << errors[i - 1] << " -> "
+                                  << errors[i];
   }
 }
 

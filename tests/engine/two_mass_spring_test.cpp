@@ -14,9 +14,9 @@
 
 namespace {
 
-constexpr double kMass = 2.543e8;       // kg, each FPSO (dissertation)
-constexpr double kMooring = 2.389e5;    // N/m, each mooring spring
-constexpr double kHawser = 1.868e3;     // N/m
+constexpr double kMass = 2.543e8;     // kg, each FPSO (dissertation)
+constexpr double kMooring = 2.389e5;  // N/m, each mooring spring
+constexpr double kHawser = 1.868e3;   // N/m
 
 std::string two_mass_case(double offset_m, double duration_s, double dt_s) {
   return R"(floatsweep: 1
