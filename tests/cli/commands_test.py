@@ -11,31 +11,19 @@ masses on the x axis, moorings k to fixed points, a taut hawser kh, a load P on 
 
 import json
 import os
-import subprocess
 import sys
 
 import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.environ.get("FLOATSWEEP_SOURCE_DIR", os.path.dirname(os.path.dirname(HERE)))
+sys.path.insert(0, HERE)
+from checks import Tally, run  # noqa: E402
+
 QUICK = os.path.join(ROOT, "campaigns", "quickstart", "two-mass-spring.yaml")
 
-passed = 0
-failed = 0
-
-
-def check(name, condition, detail=""):
-    global passed, failed
-    if condition:
-        passed += 1
-        print("PASS", name)
-    else:
-        failed += 1
-        print("FAIL", name, detail)
-
-
-def run(args):
-    return subprocess.run(args, capture_output=True, text=True, timeout=120)
+TALLY = Tally()
+check = TALLY.check
 
 
 def static_json(fs):
@@ -78,8 +66,7 @@ def main():
     fs = sys.argv[1]
     static_json(fs)
     simple_commands(fs)
-    print("%d passed, %d failed" % (passed, failed))
-    return 1 if failed else 0
+    return TALLY.summary()
 
 
 if __name__ == "__main__":

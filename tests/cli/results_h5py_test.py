@@ -11,7 +11,6 @@ the results up to the failure, marked failed, with a non-zero exit.
 
 import json
 import os
-import subprocess
 import sys
 import tempfile
 
@@ -22,23 +21,10 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.environ.get("FLOATSWEEP_SOURCE_DIR", os.path.dirname(os.path.dirname(HERE)))
 sys.path.insert(0, HERE)
 import h5py_layout_check  # noqa: E402
+from checks import Tally, run  # noqa: E402
 
-passed = 0
-failed = 0
-
-
-def check(name, condition, detail=""):
-    global passed, failed
-    if condition:
-        passed += 1
-        print("PASS", name)
-    else:
-        failed += 1
-        print("FAIL", name, detail)
-
-
-def run(args):
-    return subprocess.run(args, capture_output=True, text=True, timeout=240)
+TALLY = Tally()
+check = TALLY.check
 
 
 def quickstart(fs, tmp):
@@ -147,8 +133,7 @@ def main():
     with tempfile.TemporaryDirectory() as tmp:
         quickstart(fs, tmp)
         numerical_failure(fs, tmp)
-    print("%d passed, %d failed" % (passed, failed))
-    return 1 if failed else 0
+    return TALLY.summary()
 
 
 if __name__ == "__main__":
