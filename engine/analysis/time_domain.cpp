@@ -6,7 +6,7 @@
 
 namespace floatsweep::engine::analysis {
 
-TimeDomainResult run_time_domain(const system::System& sys, const model::Analysis& analysis,
+TimeDomainResult run_time_domain(system::System& sys, const model::Analysis& analysis,
                                  const core::VecX& q_start, Recorder& recorder,
                                  const Progress& progress) {
   TimeDomainResult out;
@@ -26,6 +26,7 @@ TimeDomainResult run_time_domain(const system::System& sys, const model::Analysi
   s.v = core::VecX::Zero(sys.size());
   s.t_s = 0.0;
   try {
+    sys.start(0.0, s.q, s.v);
     s.a = stepper.initial_acceleration(s.q, s.v, 0.0);
     recorder.record(0.0, s.q, s.v);
     for (long n = 1; n <= n_steps; ++n) {

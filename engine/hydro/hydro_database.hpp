@@ -23,9 +23,9 @@ enum class ExcitationSource {
 
 /// Which WAMIT file the mean drift came from.
 enum class MeanDriftSource {
-  momentum,            ///< ROOT.8: far-field momentum conservation (surge, sway, yaw only)
-  pressure,            ///< ROOT.9: near-field pressure integration (all modes)
-  difference_qtf_diag, ///< the diagonal of ROOT.12d (mean_drift_from_difference_qtf)
+  momentum,             ///< ROOT.8: far-field momentum conservation (surge, sway, yaw only)
+  pressure,             ///< ROOT.9: near-field pressure integration (all modes)
+  difference_qtf_diag,  ///< the diagonal of ROOT.12d (mean_drift_from_difference_qtf)
 };
 
 /// Difference- or sum-frequency quadratic transfer function.
@@ -37,9 +37,9 @@ enum class QtfKind {
 /// First-order wave excitation per unit wave amplitude.
 struct Excitation {
   ExcitationSource source = ExcitationSource::diffraction;
-  std::string file;                   ///< the WAMIT file it was read from
-  std::vector<double> omega_rad_s;    ///< wave frequencies, rad/s, strictly ascending
-  std::vector<double> headings_deg;   ///< wave headings beta, deg, strictly ascending
+  std::string file;                  ///< the WAMIT file it was read from
+  std::vector<double> omega_rad_s;   ///< wave frequencies, rad/s, strictly ascending
+  std::vector<double> headings_deg;  ///< wave headings beta, deg, strictly ascending
   /// x[f][h]: complex [6N] at omega_rad_s[f], headings_deg[h]; N/m (forces), N m/m (moments).
   std::vector<std::vector<Eigen::VectorXcd>> x;
 };
@@ -48,9 +48,9 @@ struct Excitation {
 /// unidirectional waves (WAMIT BETA1 == BETA2 only).
 struct MeanDrift {
   MeanDriftSource source = MeanDriftSource::pressure;
-  std::string file;                   ///< the WAMIT file it was read from
-  std::vector<double> omega_rad_s;    ///< wave frequencies, rad/s, strictly ascending
-  std::vector<double> headings_deg;   ///< wave headings, deg, strictly ascending
+  std::string file;                  ///< the WAMIT file it was read from
+  std::vector<double> omega_rad_s;   ///< wave frequencies, rad/s, strictly ascending
+  std::vector<double> headings_deg;  ///< wave headings, deg, strictly ascending
   /// f[f][h]: real [6N]; N/m^2 (forces), N m/m^2 (moments). Modes the file omits are 0.
   std::vector<std::vector<Eigen::VectorXd>> f;
 };
@@ -58,9 +58,9 @@ struct MeanDrift {
 /// Full second-order QTF for unidirectional waves (WAMIT BETA_i == BETA_j only).
 struct Qtf {
   QtfKind kind = QtfKind::difference;
-  std::string file;                   ///< the WAMIT file it was read from
-  std::vector<double> omega_rad_s;    ///< the QTF's own frequency list, rad/s, ascending
-  std::vector<double> headings_deg;   ///< wave headings, deg, strictly ascending
+  std::string file;                  ///< the WAMIT file it was read from
+  std::vector<double> omega_rad_s;   ///< the QTF's own frequency list, rad/s, ascending
+  std::vector<double> headings_deg;  ///< wave headings, deg, strictly ascending
   /// q[h][k](i, j) = Q(omega_i, omega_j) of mode k at headings_deg[h], the whole square:
   /// N/m^2 (forces), N m/m^2 (moments). The triangle the file omits is filled by Hermitian
   /// symmetry (difference: Q(j, i) = conj Q(i, j)) or plain symmetry (sum).

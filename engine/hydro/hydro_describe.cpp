@@ -39,7 +39,11 @@ void frequency_range(std::ostringstream& out, const std::vector<double>& omega) 
 }
 
 void heading_range(std::ostringstream& out, const std::vector<double>& h) {
-  out << ", " << h.size() << (h.size() == 1 ? " heading" : " headings");
+  if (h.size() == 1) {
+    out << ", 1 heading " << h.front() << " deg";
+    return;
+  }
+  out << ", " << h.size() << " headings";
   if (!h.empty()) out << " " << h.front() << " ... " << h.back() << " deg";
 }
 
@@ -49,8 +53,8 @@ std::vector<NaturalPeriod> estimate_natural_periods(const HydroDatabase& db,
                                                     const Eigen::MatrixXd& mass) {
   const Eigen::Index n = db.dof_count();
   if (mass.rows() != n || mass.cols() != n)
-    throw std::invalid_argument("natural periods: the mass matrix must be " +
-                                std::to_string(n) + " x " + std::to_string(n));
+    throw std::invalid_argument("natural periods: the mass matrix must be " + std::to_string(n) +
+                                " x " + std::to_string(n));
   std::vector<NaturalPeriod> out;
   if (!db.hydrostatics || db.omega_rad_s.empty()) return out;
   const Eigen::MatrixXd& c = *db.hydrostatics;
@@ -93,8 +97,8 @@ std::string describe(const HydroDatabase& db, const std::optional<Eigen::MatrixX
   out << "; A(0) " << (db.added_mass_zero_freq ? "yes" : "no") << ", A(inf) "
       << (db.added_mass_inf_freq ? "yes" : "no") << "\n";
   if (db.excitation) {
-    out << "  excitation, " << excitation_name(db.excitation->source) << " ("
-        << db.excitation->file << "): ";
+    out << "  excitation, " << excitation_name(db.excitation->source) << " (" << db.excitation->file
+        << "): ";
     frequency_range(out, db.excitation->omega_rad_s);
     heading_range(out, db.excitation->headings_deg);
     out << "\n";
@@ -121,8 +125,8 @@ std::string describe(const HydroDatabase& db, const std::optional<Eigen::MatrixX
   for (const auto* q : {&db.difference_qtf, &db.sum_qtf}) {
     const bool diff = q == &db.difference_qtf;
     if (!*q) {
-      out << "  " << (diff ? "difference" : "sum") << " QTF: none (no "
-          << (diff ? ".12d" : ".12s") << ")\n";
+      out << "  " << (diff ? "difference" : "sum") << " QTF: none (no " << (diff ? ".12d" : ".12s")
+          << ")\n";
       continue;
     }
     out << "  " << (diff ? "difference" : "sum") << " QTF (" << (*q)->file << "): ";

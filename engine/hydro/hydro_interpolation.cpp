@@ -30,8 +30,8 @@ std::string degrees(double beta) {
   return out.str();
 }
 
-[[noreturn]] void heading_absent(const std::vector<double>& h, double beta,
-                                 const std::string& file, const std::string& what) {
+[[noreturn]] void heading_absent(const std::vector<double>& h, double beta, const std::string& file,
+                                 const std::string& what) {
   throw core::InputError(core::SourceLocation{file, 0, 0, "heading"},
                          what + " (the file has " + heading_list(h) + ")", degrees(beta));
 }
@@ -88,8 +88,7 @@ GridPoint locate_heading(const std::vector<double>& h, double heading_deg,
     inside.clamped = false;
     return inside;
   }
-  if (!spans_circle)
-    heading_absent(h, heading_deg, file, "a heading within the tabulated range");
+  if (!spans_circle) heading_absent(h, heading_deg, file, "a heading within the tabulated range");
   // In the gap from the last heading round to the first one + 360.
   p.lo = n - 1;
   p.hi = 0;

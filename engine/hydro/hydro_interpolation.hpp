@@ -61,8 +61,7 @@ struct MeanDriftSample {
 };
 
 /// Mean drift, bilinear in omega (rad/s, clamped) and heading (deg, with wrap-around).
-MeanDriftSample interpolate_mean_drift(const MeanDrift& md, double omega_rad_s,
-                                       double heading_deg);
+MeanDriftSample interpolate_mean_drift(const MeanDrift& md, double omega_rad_s, double heading_deg);
 
 /// QTF value per unit amplitudes squared (N/m^2, N m/m^2) at one frequency pair.
 struct QtfSample {

@@ -51,6 +51,17 @@ class Component {
   virtual ~Component() = default;
   virtual const std::string& name() const = 0;
   virtual void assemble(const State& s, Assembly& out) const = 0;
+
+  // A component with memory (radiation convolution, a wave record's clock ...) keeps it
+  // through these calls of the time integrator; most components have none.
+
+  /// The converged state at the start of a time-domain run (t = 0, at rest or offset).
+  virtual void start(double /*t_s*/, const core::VecX& /*q*/, const core::VecX& /*v*/) {}
+  /// Before the Newton iterations of the step from t_n_s to t_n_s + h_s; the residual of
+  /// that step is evaluated at t_n + (1 - alpha_f) h (time/generalized_alpha.hpp).
+  virtual void begin_step(double /*t_n_s*/, double /*h_s*/, double /*alpha_f*/) {}
+  /// After the step converged, with the state at its end.
+  virtual void end_step(double /*t_s*/, const core::VecX& /*q*/, const core::VecX& /*v*/) {}
 };
 
 }  // namespace floatsweep::engine::system

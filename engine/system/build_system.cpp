@@ -61,6 +61,18 @@ void System::assemble(const State& s, Assembly& out) const {
   for (const auto& c : components_) c->assemble(s, out);
 }
 
+void System::start(double t_s, const core::VecX& q, const core::VecX& v) {
+  for (auto& c : components_) c->start(t_s, q, v);
+}
+
+void System::begin_step(double t_n_s, double h_s, double alpha_f) {
+  for (auto& c : components_) c->begin_step(t_n_s, h_s, alpha_f);
+}
+
+void System::end_step(double t_s, const core::VecX& q, const core::VecX& v) {
+  for (auto& c : components_) c->end_step(t_s, q, v);
+}
+
 System build_system(const model::Case& c) {
   check_supported(c);
   System sys;

@@ -24,6 +24,10 @@ class System {
   const core::VecX& initial_q() const { return q0_; }
 
   void assemble(const State& s, Assembly& out) const;
+  /// Forward the time integrator's calls to every component (see Component).
+  void start(double t_s, const core::VecX& q, const core::VecX& v);
+  void begin_step(double t_n_s, double h_s, double alpha_f);
+  void end_step(double t_s, const core::VecX& q, const core::VecX& v);
 
   const std::vector<const bodies::BodyComponent*>& bodies() const { return bodies_; }
   const std::vector<const connections::Spring*>& springs() const { return springs_; }

@@ -38,7 +38,7 @@ double scaled_residual(const system::Assembly& a, const std::vector<bool>& fixed
   return largest;
 }
 
-GeneralizedAlpha::GeneralizedAlpha(const system::System& sys, StepperOptions options)
+GeneralizedAlpha::GeneralizedAlpha(system::System& sys, StepperOptions options)
     : sys_(sys),
       options_(options),
       c_(AlphaCoefficients::from_rho_infinity(options.rho_infinity)),
@@ -60,6 +60,7 @@ int GeneralizedAlpha::step(Kinematics& s, double h) {
   const core::VecX q_n = s.q, v_n = s.v, a_n = s.a;
   const double t_f = s.t_s + (1.0 - af) * h;
   const double ramp = loads::ramp_factor(t_f, options_.ramp_s);
+  sys_.begin_step(s.t_s, h, af);
   // Predictor: constant acceleration.
   core::VecX q = q_n + h * v_n + 0.5 * h * h * a_n;
   core::VecX v(q.size()), a(q.size());
@@ -87,6 +88,7 @@ int GeneralizedAlpha::step(Kinematics& s, double h) {
       s.a = a;
       s.t_s += h;
       total_iterations_ += it;
+      sys_.end_step(s.t_s, s.q, s.v);
       return it;
     }
     if (it == options_.max_iterations) break;

@@ -46,7 +46,7 @@ struct Kinematics {
 
 class GeneralizedAlpha {
  public:
-  GeneralizedAlpha(const system::System& sys, StepperOptions options);
+  GeneralizedAlpha(system::System& sys, StepperOptions options);
 
   /// Acceleration consistent with (q, v) at t: solves M a = -R(q, v, 0, t).
   /// Throws core::NumericalError if the mass matrix is singular.
@@ -59,7 +59,7 @@ class GeneralizedAlpha {
   long total_iterations() const { return total_iterations_; }
 
  private:
-  const system::System& sys_;
+  system::System& sys_;
   StepperOptions options_;
   AlphaCoefficients c_;
   system::Assembly assembly_;

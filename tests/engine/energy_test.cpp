@@ -43,7 +43,7 @@ double total_energy(const fs::model::Case& c, const fs::engine::system::System& 
 // zero is arbitrary, so E(0) itself is no yardstick).
 double energy_drift(const std::string& yaml, const fs::core::VecX& v0, double h, double t_end) {
   const auto c = fs::testing::case_from_yaml(yaml);
-  const auto sys = fs::engine::system::build_system(c);
+  auto sys = fs::engine::system::build_system(c);
   fs::engine::time::StepperOptions opt;
   opt.tolerance = 1e-12;
   opt.max_iterations = 50;
