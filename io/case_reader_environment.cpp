@@ -160,7 +160,7 @@ std::vector<model::HydroSet> read_hydro(const YamlNode& list, const std::string&
   std::vector<std::string> names;
   for (const auto& item : list.items("a list of hydrodynamic data sets {name, wamit}")) {
     item.expect_map("a data set {name, wamit, length_scale}");
-    item.check_keys({"name", "wamit", "length_scale"});
+    item.check_keys({"name", "wamit", "length_scale", "memory"});
     model::HydroSet h;
     h.where = item.where();
     h.name = read_unique_name(item, names, "hydro set");
@@ -174,6 +174,7 @@ std::vector<model::HydroSet> read_hydro(const YamlNode& list, const std::string&
       w.fail("a WAMIT path without extension (e.g. 'hydro/tandem')", "'" + path + "'");
     h.wamit_path = resolve_path(base_dir, path);
     h.length_scale_m = item.positive_or("length_scale", 1.0, "m, WAMIT ULEN");
+    h.memory_s = item.positive_or("memory", 60.0, "s, length of the radiation memory");
     sets.push_back(std::move(h));
   }
   return sets;

@@ -9,14 +9,12 @@
 
 namespace floatsweep::engine::environment {
 
-CurrentProfile::CurrentProfile(const model::Current& current)
-    : heading_deg_(current.heading_deg) {
+CurrentProfile::CurrentProfile(const model::Current& current) : heading_deg_(current.heading_deg) {
   for (std::size_t i = 0; i < current.profile.size(); ++i) {
     const auto& p = current.profile[i];
     if (i > 0 && !(p.depth_m > depths_m_.back()))
-      throw core::InputError(
-          {{}, 0, 0, "environment.current.profile[" + std::to_string(i) + "]"},
-          "depths strictly increasing", std::to_string(p.depth_m) + " m");
+      throw core::InputError({{}, 0, 0, "environment.current.profile[" + std::to_string(i) + "]"},
+                             "depths strictly increasing", std::to_string(p.depth_m) + " m");
     depths_m_.push_back(p.depth_m);
     speeds_m_s_.push_back(p.speed_m_s);
   }

@@ -25,7 +25,9 @@ class CurrentProfile {
   /// along the heading (towards which the current flows, CCW from +x).
   core::Vec3 velocity(double z_m) const;
 
+  /// True without points (no current).
   bool empty() const { return depths_m_.empty(); }
+  /// Direction towards which the current flows, degrees CCW from +x.
   double heading_deg() const { return heading_deg_; }
 
  private:

@@ -27,7 +27,8 @@ struct DrawnComponent {
   double phase_rad = 0.0;  ///< in (0, 2 pi)
 };
 
-/// Maps a 64-bit integer to the open interval (0, 1), using its top 52 bits: ((bits >> 12) + 0.5) / 2^52.
+/// Maps a 64-bit integer to the open interval (0, 1), using its top 52 bits: ((bits >> 12) + 0.5) /
+/// 2^52.
 double unit_interval(std::uint64_t bits);
 
 /// Draws `count` components over [lo, hi] (see the draw order above). Throws

@@ -32,8 +32,8 @@ std::vector<WaveComponent> discretise(const model::Waves& waves, double water_de
     throw core::InputError({{}, 0, 0, "environment.waves.tp"}, "a positive peak period",
                            std::to_string(waves.tp_s));
   const double gamma = waves.spectrum == model::WaveSpectrum::jonswap ? waves.gamma : 1.0;
-  const auto drawn = draw_components(waves.omega_min_rad_s, waves.omega_max_rad_s,
-                                     waves.components, BinSpacing::linear, waves.seed);
+  const auto drawn = draw_components(waves.omega_min_rad_s, waves.omega_max_rad_s, waves.components,
+                                     BinSpacing::linear, waves.seed);
   out.reserve(drawn.size());
   for (const auto& d : drawn) {
     const double s = jonswap(d.frequency, waves.hs_m, waves.tp_s, gamma);

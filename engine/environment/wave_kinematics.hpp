@@ -59,9 +59,13 @@ class WaveField {
   /// Unstretched Airy local acceleration, m/s^2; as linear_velocity for the range of z.
   core::Vec3 linear_acceleration(double x_m, double y_m, double z_m, double t_s) const;
 
+  /// The harmonics, in the order given.
   const std::vector<WaveComponent>& components() const { return components_; }
+  /// Direction of travel, degrees CCW from +x.
   double heading_deg() const { return heading_deg_; }
+  /// h, m.
   double water_depth_m() const { return depth_m_; }
+  /// True without components (no waves).
   bool calm() const { return components_.empty(); }
 
  private:

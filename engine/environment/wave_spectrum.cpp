@@ -6,9 +6,9 @@
 namespace floatsweep::engine::environment {
 
 namespace {
-constexpr double kDnvSigmaBelowPeak = 0.07;        // DNV-RP-C205 3.5.5.1, omega <= omega_p
-constexpr double kDnvSigmaAbovePeak = 0.09;        // DNV-RP-C205 3.5.5.1, omega > omega_p
-constexpr double kDnvNormalisationSlope = 0.287;   // DNV-RP-C205 3.5.5.2: A = 1 - 0.287 ln g
+constexpr double kDnvSigmaBelowPeak = 0.07;       // DNV-RP-C205 3.5.5.1, omega <= omega_p
+constexpr double kDnvSigmaAbovePeak = 0.09;       // DNV-RP-C205 3.5.5.1, omega > omega_p
+constexpr double kDnvNormalisationSlope = 0.287;  // DNV-RP-C205 3.5.5.2: A = 1 - 0.287 ln g
 }  // namespace
 
 double jonswap(double omega_rad_s, double hs_m, double tp_s, double gamma) {

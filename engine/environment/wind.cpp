@@ -15,8 +15,8 @@ WindRecord::WindRecord(const model::Wind& wind, const WindRecordOptions& options
       heading_deg_(wind.heading_deg),
       api_peak_factor_(options.api_peak_factor) {
   if (!(reference_height_m_ > 0.0))
-    throw core::InputError({{}, 0, 0, "environment.wind.reference_height"},
-                           "a positive height", std::to_string(reference_height_m_));
+    throw core::InputError({{}, 0, 0, "environment.wind.reference_height"}, "a positive height",
+                           std::to_string(reference_height_m_));
   const double beta = heading_deg_ * std::numbers::pi / 180.0;
   cos_heading_ = std::cos(beta);
   sin_heading_ = std::sin(beta);

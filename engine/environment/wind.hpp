@@ -13,7 +13,7 @@ namespace floatsweep::engine::environment {
 
 /// How a gust record is discretised. The defaults cover periods from about 3 hours to 1 s.
 struct WindRecordOptions {
-  int components = 200;     ///< number of harmonics
+  int components = 200;      ///< number of harmonics
   double f_min_hz = 1.0e-4;  ///< lower end of the range, Hz
   double f_max_hz = 1.0;     ///< upper end of the range, Hz
   /// Logarithmic bins by default: the gust spectra span four decades and the slow-drift
@@ -24,9 +24,9 @@ struct WindRecordOptions {
 
 /// One gust harmonic: amplitude cos(2 pi f t + phase).
 struct WindComponent {
-  double frequency_hz = 0.0;
+  double frequency_hz = 0.0;   ///< f_j, Hz, inside its bin
   double amplitude_m_s = 0.0;  ///< sqrt(2 S(f_j) df_j), m/s
-  double phase_rad = 0.0;
+  double phase_rad = 0.0;      ///< phase at t = 0, rad
 };
 
 /// The longitudinal wind speed at the reference height, as a function of time:
@@ -56,9 +56,13 @@ class WindRecord {
   /// Variance of the discretised gust, sum b_j^2 / 2, m^2/s^2.
   double discretised_variance() const;
 
+  /// The gust harmonics, in increasing frequency (empty for constant and none).
   const std::vector<WindComponent>& components() const { return components_; }
+  /// The spectrum the record was made from.
   model::WindSpectrum kind() const { return kind_; }
+  /// Height of the record, m above the mean surface.
   double reference_height_m() const { return reference_height_m_; }
+  /// Direction towards which the wind blows, degrees CCW from +x.
   double heading_deg() const { return heading_deg_; }
 
  private:

@@ -13,17 +13,19 @@ constexpr double kApiIntensityExponentAbove = -0.275;  // API RP 2A-WSD 2.3.2, z
 constexpr double kApiProfileExponent = 0.125;          // API RP 2A-WSD 2.3.2, 1-hour mean
 constexpr double kReferenceHeightM = 10.0;             // both standards: U0 at 10 m
 
-constexpr double kNpdProfileC0 = 0.0573;      // ISO 19901-1 / NPD: C = 0.0573 sqrt(1 + 0.148 U0)
+constexpr double kNpdProfileC0 = 0.0573;  // ISO 19901-1 / NPD: C = 0.0573 sqrt(1 + 0.148 U0)
 constexpr double kNpdProfileC1 = 0.148;
-constexpr double kNpdSpectrumLevel = 320.0;   // ISO 19901-1 / NPD: m^2/s^2/Hz at f = 0
+constexpr double kNpdSpectrumLevel = 320.0;  // ISO 19901-1 / NPD: m^2/s^2/Hz at f = 0
 constexpr double kNpdHeightExponent = 0.45;
 constexpr double kNpdFrequencyScale = 172.0;  // s (multiplies f)
 constexpr double kNpdFrequencyHeightExponent = 2.0 / 3.0;
 constexpr double kNpdFrequencySpeedExponent = -0.75;
-constexpr double kNpdShape = 0.468;  // n
+constexpr double kNpdShape = 0.468;        // n
 constexpr double kNpdSpeedScaleMS = 10.0;  // the 10 in (U0/10), m/s
 
-double npd_c(double u0_m_s) { return kNpdProfileC0 * std::sqrt(1.0 + kNpdProfileC1 * u0_m_s); }
+double npd_c(double u0_m_s) {
+  return kNpdProfileC0 * std::sqrt(1.0 + kNpdProfileC1 * u0_m_s);
+}
 }  // namespace
 
 double api_turbulence_intensity(double z_m) {
@@ -74,8 +76,7 @@ double npd_spectrum(double f_hz, double u0_m_s, double z_m) {
   if (f_hz == 0.0) return level;
   const double f_tilde = kNpdFrequencyScale * f_hz * std::pow(zr, kNpdFrequencyHeightExponent) *
                          std::pow(ur, kNpdFrequencySpeedExponent);
-  return level /
-         std::pow(1.0 + std::pow(f_tilde, kNpdShape), 5.0 / (3.0 * kNpdShape));
+  return level / std::pow(1.0 + std::pow(f_tilde, kNpdShape), 5.0 / (3.0 * kNpdShape));
 }
 
 }  // namespace floatsweep::engine::environment

@@ -45,15 +45,24 @@
 //   sea floor, penetration delta = -depth - z > 0, contact width d:
 //            e_z d (k delta - c z_t)          (k Pa/m, c Pa s/m; friction not implemented)
 // Hydrodynamic loads act per unstretched length (strain < a few per cent). Fluid kinematics
-// are given at the Gauss points and held fixed: their gradient is left out of dR/dU.
+// are given at the Gauss points and held fixed: their gradient is left out of dR/dU. The
+// floor terms act on the part of the element below the plane; the damper's force jumps at
+// the ends of that part, whose motion with U is left out of dR/dU (a velocity-dependent
+// term, singular where the line lies tangent to the floor): it changes Newton's rate in
+// dynamics, never the answer, and is absent in statics.
 //
 // ---------------------------------------------------------------- quadrature
 // 6-point Gauss-Legendre (exact to degree 11). The polynomial terms (K0, K1, M with constant
-// tau) need only 4 points; 6 is taken because |r'|, the drag and the sea-floor kink are not
-// polynomial and the element lengths are long (tens of metres), as in FEAMooring.
+// tau) need only 4 points; 6 is taken because |r'| (in the constraint) and the drag are not
+// polynomial and the elements are long (tens of metres), as in FEAMooring. The sea-floor
+// terms are integrated exactly: 6 points on each sub-interval below the floor plane, split at
+// the roots of the cubic height, so quadrature does not blur the touchdown kink (the cubic
+// interpolation across it still limits the accuracy there: docs/line-model.md).
 
 #include <Eigen/Dense>
 #include <array>
+#include <utility>
+#include <vector>
 
 #include "engine/model/model.hpp"
 
@@ -68,9 +77,13 @@ using ElementMatrix = Eigen::Matrix<double, kElementDofs, kElementDofs>;
 
 /// Element index of position component i (0 x, 1 y, 2 z) and Hermite function l (0 r(0),
 /// 1 r'(0), 2 r(L), 3 r'(L)).
-constexpr int position_index(int i, int l) { return (l < 2 ? 0 : 8) + 2 * i + (l % 2); }
+constexpr int position_index(int i, int l) {
+  return (l < 2 ? 0 : 8) + 2 * i + (l % 2);
+}
 /// Element index of lambda at P-node m (0 node 1, 1 mid, 2 node 2).
-constexpr int lambda_index(int m) { return m == 0 ? 6 : (m == 1 ? 7 : 14); }
+constexpr int lambda_index(int m) {
+  return m == 0 ? 6 : (m == 1 ? 7 : 14);
+}
 
 /// Section and hydrodynamic properties of a rod (one line type in water).
 struct RodProperties {
@@ -118,14 +131,14 @@ struct ElementState {
 /// dR/dU = stiffness_static + stiffness_dynamic. Units per row: position rows N, tangent rows
 /// N m, constraint rows m.
 struct ElementOutput {
-  ElementVector residual_static;   ///< internal forces, weight, floor spring; constraint G
-  ElementVector residual_dynamic;  ///< inertia, added mass, fluid inertia, drag, floor damper
-  ElementMatrix stiffness_static;  ///< d residual_static / dU
+  ElementVector residual_static;    ///< internal forces, weight, floor spring; constraint G
+  ElementVector residual_dynamic;   ///< inertia, added mass, fluid inertia, drag, floor damper
+  ElementMatrix stiffness_static;   ///< d residual_static / dU
   ElementMatrix stiffness_dynamic;  ///< d residual_dynamic / dU (through tau)
-  ElementMatrix damping;           ///< d residual / dU_dot
-  ElementMatrix mass;              ///< d residual / dU_ddot
-  double tension_start_n = 0.0;    ///< true tension lambda |r'| at s = 0, N
-  double tension_end_n = 0.0;      ///< true tension lambda |r'| at s = L, N
+  ElementMatrix damping;            ///< d residual / dU_dot
+  ElementMatrix mass;               ///< d residual / dU_ddot
+  double tension_start_n = 0.0;     ///< true tension lambda |r'| at s = 0, N
+  double tension_end_n = 0.0;       ///< true tension lambda |r'| at s = L, N
 };
 
 /// Gauss abscissae xi in (0, 1) and weights (summing to 1).
@@ -138,6 +151,13 @@ std::array<Vec3, kGaussPoints> gauss_positions(double length_m, const ElementVec
 /// Position r (m) and tangent r' at xi in [0, 1] of an element of length length_m.
 Vec3 element_position(double length_m, const ElementVector& u, double xi);
 Vec3 element_tangent(double length_m, const ElementVector& u, double xi);
+/// lambda (N) at xi in [0, 1].
+double element_lambda(const ElementVector& u, double xi);
+
+/// The parts [xi0, xi1] of the element below the floor plane z = -depth_m (exact roots of the
+/// cubic height), in increasing order.
+std::vector<std::pair<double, double>> contact_intervals(double length_m, const ElementVector& u,
+                                                         double depth_m);
 
 /// Evaluates one element of unstretched length length_m (> 0). fluid == nullptr: still water.
 /// dynamics == false: the dynamic residual and the damping/mass/dynamic-stiffness tangents

@@ -83,6 +83,7 @@ struct HydroSet {
   std::string name;
   std::string wamit_path;       ///< resolved against the case file's folder, no extension
   double length_scale_m = 1.0;  ///< WAMIT ULEN
+  double memory_s = 60.0;       ///< radiation memory kept in the convolution (extension key)
   core::SourceLocation where;
 };
 

@@ -32,7 +32,8 @@ bool all_digits(const std::string& s) {
 KeyPath parse_key_path(const std::string& text) {
   KeyPath path;
   path.text = text;
-  if (text.empty()) syntax_error("", "an empty key path (expected e.g. connections[hawser].stiffness)");
+  if (text.empty())
+    syntax_error("", "an empty key path (expected e.g. connections[hawser].stiffness)");
   std::size_t i = 0;
   for (;;) {
     std::size_t j = std::min(text.find_first_of(".[]", i), text.size());
@@ -94,8 +95,7 @@ std::string describe(const YAML::Node& n) {
 
 // "'environment.waves' is a list" (or "the document is ...").
 std::string what_is(const std::string& prefix, const YAML::Node& n) {
-  return (prefix.empty() ? std::string("the document") : "'" + prefix + "'") + " is " +
-         describe(n);
+  return (prefix.empty() ? std::string("the document") : "'" + prefix + "'") + " is " + describe(n);
 }
 
 bool find_key(const YAML::Node& map, const std::string& key, YAML::Node& out) {
@@ -133,6 +133,7 @@ std::string item_name(const YAML::Node& item) {
 // The result of following a path: the last part's parent and, for a list item, its index.
 struct Walk {
   YAML::Node parent;
+  YAML::Node node;  ///< the value (null when the last key is missing)
   std::size_t last_index = 0;
   ResolvedKeyPath resolved;
 };
@@ -196,9 +197,9 @@ Walk walk(const YAML::Node& root, const KeyPath& path) {
           }
         }
         if (!found) {
-          std::string detail = "no item named '" + p.key + "' (items: " +
-                               (names.empty() ? std::string("none has a name") : io::join_names(names)) +
-                               ")";
+          std::string detail =
+              "no item named '" + p.key + "' (items: " +
+              (names.empty() ? std::string("none has a name") : io::join_names(names)) + ")";
           const std::string guess = io::closest_name(p.key, names);
           if (!guess.empty()) detail += "; did you mean '" + guess + "'?";
           throw KeyPathError(prefix, detail);
@@ -209,6 +210,7 @@ Walk walk(const YAML::Node& root, const KeyPath& path) {
     w.parent.reset(cur);
     cur.reset(next);
   }
+  w.node.reset(cur);
   return w;
 }
 
@@ -216,6 +218,10 @@ Walk walk(const YAML::Node& root, const KeyPath& path) {
 
 ResolvedKeyPath resolve_key_path(const YAML::Node& root, const KeyPath& path) {
   return walk(root, path).resolved;
+}
+
+YAML::Node find_value(const YAML::Node& root, const KeyPath& path) {
+  return walk(root, path).node;
 }
 
 void set_value(YAML::Node& root, const KeyPath& path, const YAML::Node& value) {

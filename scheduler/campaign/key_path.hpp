@@ -61,6 +61,10 @@ struct ResolvedKeyPath {
 /// fpso, shuttle)".
 ResolvedKeyPath resolve_key_path(const YAML::Node& root, const KeyPath& path);
 
+/// The node at `path` (a handle into `root`), with the rules of resolve_key_path; when the
+/// last key is missing, a default-constructed (null) node.
+YAML::Node find_value(const YAML::Node& root, const KeyPath& path);
+
 /// Sets the value at `path` to a deep copy of `value`, with the rules of resolve_key_path:
 /// an existing value is replaced in place; a key missing from an existing mapping is added
 /// at its end (e.g. `environment.waves.seed` when the base case leaves the seed to its

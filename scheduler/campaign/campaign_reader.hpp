@@ -15,7 +15,7 @@
 
 #include "engine/core/errors.hpp"
 
-namespace floatsweep::io {
+namespace floatsweep::scheduler {
 
 /// grid: full factorial; zip: element-wise; lhs: Latin hypercube sampling.
 enum class CampaignDesign { grid, zip, lhs };
@@ -68,4 +68,4 @@ CampaignSpec read_campaign(const std::string& path);
 CampaignSpec parse_campaign(const std::string& text, const std::string& file_label,
                             const std::string& base_dir);
 
-}  // namespace floatsweep::io
+}  // namespace floatsweep::scheduler

@@ -1,0 +1,285 @@
+#include "engine/lines/rod_element.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+
+namespace floatsweep::engine::lines {
+
+namespace {
+
+using Mat3 = Eigen::Matrix3d;
+using Shape = Eigen::Matrix<double, 3, kElementDofs>;  // maps U to a 3-vector field
+
+// Smallest |r'| and |v| used as divisors: a fully collapsed element or exactly zero relative
+// velocity has no direction; the terms that need one vanish there.
+constexpr double kTinyStretch = 1e-12;
+constexpr double kTinySpeed = 1e-14;
+// Floor-crossing roots closer than this to an element end (in xi) are snapped to the end.
+constexpr double kEndSnap = 1e-10;
+
+struct ShapeAt {
+  Shape n, n1, n2;  // r = n U, r' = n1 U, r'' = n2 U
+  ElementVector p;  // lambda = p . U
+};
+
+ShapeAt shape_at(double length, double xi) {
+  const double x2 = xi * xi, x3 = x2 * xi, L = length;
+  const double a[4] = {1 - 3 * x2 + 2 * x3, L * (xi - 2 * x2 + x3), 3 * x2 - 2 * x3, L * (x3 - x2)};
+  const double a1[4] = {(-6 * xi + 6 * x2) / L, 1 - 4 * xi + 3 * x2, (6 * xi - 6 * x2) / L,
+                        3 * x2 - 2 * xi};
+  const double a2[4] = {(-6 + 12 * xi) / (L * L), (-4 + 6 * xi) / L, (6 - 12 * xi) / (L * L),
+                        (6 * xi - 2) / L};
+  const double pm[3] = {1 - 3 * xi + 2 * x2, 4 * xi * (1 - xi), xi * (2 * xi - 1)};
+  ShapeAt s;
+  s.n.setZero();
+  s.n1.setZero();
+  s.n2.setZero();
+  s.p.setZero();
+  for (int i = 0; i < 3; ++i) {
+    for (int l = 0; l < 4; ++l) {
+      s.n(i, position_index(i, l)) = a[l];
+      s.n1(i, position_index(i, l)) = a1[l];
+      s.n2(i, position_index(i, l)) = a2[l];
+    }
+  }
+  for (int m = 0; m < 3; ++m) s.p(lambda_index(m)) = pm[m];
+  return s;
+}
+
+// Gauss-Legendre on [-1, 1], 6 points (Abramowitz & Stegun 25.4.30), mapped to [0, 1].
+struct GaussRule {
+  std::array<double, kGaussPoints> xi, w;
+  GaussRule() {
+    const double x[3] = {0.2386191860831969086305017, 0.6612093864662645136613996,
+                         0.9324695142031520278123016};
+    const double wt[3] = {0.4679139345726910473898703, 0.3607615730481386075698335,
+                          0.1713244923791703450402961};
+    for (int k = 0; k < 3; ++k) {
+      xi[2 * k] = 0.5 * (1 - x[k]);
+      xi[2 * k + 1] = 0.5 * (1 + x[k]);
+      w[2 * k] = w[2 * k + 1] = 0.5 * wt[k];
+    }
+  }
+};
+
+const GaussRule& rule() {
+  static const GaussRule r;
+  return r;
+}
+
+// d(c |v| v)/dv = c (|v| I + v v^T / |v|)
+Mat3 quadratic_drag_jacobian(double c, const Vec3& v) {
+  const double speed = v.norm();
+  if (speed < kTinySpeed) return Mat3::Zero();
+  return c * (speed * Mat3::Identity() + v * v.transpose() / speed);
+}
+
+}  // namespace
+
+std::vector<std::pair<double, double>> contact_intervals(double length_m, const ElementVector& u,
+                                                         double depth_m) {
+  // penetration(xi) = -depth - z(xi) as a cubic c0 + c1 xi + c2 xi^2 + c3 xi^3
+  const double z1 = u(4), t1 = u(5) * length_m, z2 = u(12), t2 = u(13) * length_m;
+  const double c[4] = {-depth_m - z1, -t1, -(3 * (z2 - z1) - 2 * t1 - t2),
+                       -(2 * (z1 - z2) + t1 + t2)};
+  auto pen = [&](double x) { return c[0] + x * (c[1] + x * (c[2] + x * c[3])); };
+  // split [0, 1] at the stationary points (roots of 3 c3 x^2 + 2 c2 x + c1): pen is monotone
+  // on each piece, so each holds at most one root, found by bisection
+  std::vector<double> cuts = {0.0};
+  const double qa = 3 * c[3], qb = 2 * c[2], qc = c[1];
+  if (std::abs(qa) > 0) {
+    const double disc = qb * qb - 4 * qa * qc;
+    if (disc > 0) {
+      const double sq = std::sqrt(disc);
+      double ra = (-qb - sq) / (2 * qa), rb = (-qb + sq) / (2 * qa);
+      if (ra > rb) std::swap(ra, rb);
+      for (double rt : {ra, rb})
+        if (rt > 0 && rt < 1) cuts.push_back(rt);
+    }
+  } else if (std::abs(qb) > 0) {
+    const double rt = -qc / qb;
+    if (rt > 0 && rt < 1) cuts.push_back(rt);
+  }
+  cuts.push_back(1.0);
+  std::vector<double> roots = {0.0};
+  for (std::size_t k = 0; k + 1 < cuts.size(); ++k) {
+    double lo = cuts[k], hi = cuts[k + 1];
+    const bool lo_in = pen(lo) > 0;
+    if (lo_in == (pen(hi) > 0)) continue;
+    for (int it = 0; it < 60; ++it) {
+      const double mid = 0.5 * (lo + hi);
+      ((pen(mid) > 0) == lo_in ? lo : hi) = mid;
+    }
+    const double root = 0.5 * (lo + hi);
+    // a root within round-off of an end (a node exactly on the floor) is the end itself
+    if (root > kEndSnap && root < 1 - kEndSnap) roots.push_back(root);
+  }
+  roots.push_back(1.0);
+  std::vector<std::pair<double, double>> out;
+  for (std::size_t k = 0; k + 1 < roots.size(); ++k) {
+    const double a = roots[k], b = roots[k + 1];
+    if (!(b > a) || !(pen(0.5 * (a + b)) > 0)) continue;
+    if (!out.empty() && out.back().second == a)
+      out.back().second = b;
+    else
+      out.emplace_back(a, b);
+  }
+  return out;
+}
+
+RodProperties rod_properties(const model::LineType& type, double water_density_kg_m3,
+                             double gravity_m_s2) {
+  if (!(type.ea_n > 0)) throw std::invalid_argument("line type " + type.name + ": EA must be > 0");
+  if (!(type.ei_n_m2 >= 0))
+    throw std::invalid_argument("line type " + type.name + ": EI must be >= 0");
+  if (!(type.diameter_m > 0))
+    throw std::invalid_argument("line type " + type.name + ": diameter must be > 0");
+  RodProperties p;
+  p.ea_n = type.ea_n;
+  p.ei_n_m2 = type.ei_n_m2;
+  p.mass_per_length_kg_m = type.mass_per_length_kg_m;
+  const double area = std::numbers::pi * type.diameter_m * type.diameter_m / 4;
+  p.wet_weight_n_m = type.weight_in_water_n_m.value_or(
+      (type.mass_per_length_kg_m - water_density_kg_m3 * area) * gravity_m_s2);
+  p.diameter_m = type.diameter_m;
+  p.cd_normal = type.cd_normal;
+  p.cd_tangential = type.cd_tangential;
+  p.ca_normal = type.ca_normal;
+  p.ca_tangential = type.ca_tangential;
+  p.water_density_kg_m3 = water_density_kg_m3;
+  return p;
+}
+
+const std::array<double, kGaussPoints>& gauss_xi() {
+  return rule().xi;
+}
+const std::array<double, kGaussPoints>& gauss_weights() {
+  return rule().w;
+}
+
+Vec3 element_position(double length_m, const ElementVector& u, double xi) {
+  return shape_at(length_m, xi).n * u;
+}
+
+Vec3 element_tangent(double length_m, const ElementVector& u, double xi) {
+  return shape_at(length_m, xi).n1 * u;
+}
+
+double element_lambda(const ElementVector& u, double xi) {
+  return shape_at(1.0, xi).p.dot(u);
+}
+
+std::array<Vec3, kGaussPoints> gauss_positions(double length_m, const ElementVector& u) {
+  std::array<Vec3, kGaussPoints> out;
+  for (int g = 0; g < kGaussPoints; ++g) out[g] = element_position(length_m, u, rule().xi[g]);
+  return out;
+}
+
+ElementOutput rod_element(double length_m, const RodProperties& rod, const SeabedContact& seabed,
+                          const ElementState& state, const FluidAtGauss* fluid, bool dynamics) {
+  if (seabed.friction != 0.0)
+    throw std::invalid_argument("rod element: sea-floor friction is not implemented (must be 0)");
+  const double L = length_m, ea = rod.ea_n, d = rod.diameter_m, rho_w = rod.water_density_kg_m3;
+  const double area = std::numbers::pi * d * d / 4;
+  const double kd = seabed.enabled ? seabed.stiffness_pa_per_m * d : 0.0;  // N/m per m
+  const double cd = seabed.enabled ? seabed.damping_pa_s_per_m * d : 0.0;  // N s/m per m
+  const double c_n = 0.5 * rho_w * d * rod.cd_normal;
+  const double c_t = 0.5 * rho_w * std::numbers::pi * d * rod.cd_tangential;
+  const Mat3 I = Mat3::Identity();
+  const Vec3 ez = Vec3::UnitZ();
+
+  ElementOutput out;
+  out.residual_static.setZero();
+  out.residual_dynamic.setZero();
+  out.stiffness_static.setZero();
+  out.stiffness_dynamic.setZero();
+  out.damping.setZero();
+  out.mass.setZero();
+
+  for (int g = 0; g < kGaussPoints; ++g) {
+    const ShapeAt sh = shape_at(L, rule().xi[g]);
+    const double wl = rule().w[g] * L;  // ds of this point
+    const Vec3 r1 = sh.n1 * state.u, r2 = sh.n2 * state.u;
+    const double lam = sh.p.dot(state.u);
+    const double stretch = std::max(r1.norm(), kTinyStretch);
+    const Vec3 tau = r1 / stretch;
+
+    // ---- static: bending, axial (lambda r'), weight; the constraint
+    const Vec3 q = -rod.wet_weight_n_m * ez;
+    out.residual_static.noalias() += wl * (rod.ei_n_m2 * sh.n2.transpose() * r2 +
+                                           lam * sh.n1.transpose() * r1 - sh.n.transpose() * q);
+    out.residual_static.noalias() += wl * (stretch * (1 - lam / ea) - 1) * sh.p;
+
+    ElementMatrix& ks = out.stiffness_static;
+    ks.noalias() +=
+        wl * (rod.ei_n_m2 * sh.n2.transpose() * sh.n2 + lam * sh.n1.transpose() * sh.n1);
+    ks.noalias() += wl * (sh.n1.transpose() * r1) * sh.p.transpose();        // dR/dlambda
+    ks.noalias() += wl * (1 - lam / ea) * sh.p * (tau.transpose() * sh.n1);  // dG/dU
+    ks.noalias() -= wl * (stretch / ea) * sh.p * sh.p.transpose();           // dG/dlambda
+
+    if (!dynamics) continue;
+
+    // ---- dynamic: inertia with added mass, fluid inertia, drag
+    const Vec3 r_t = sh.n * state.u_dot, r_tt = sh.n * state.u_ddot;
+    const Vec3 uf = fluid ? fluid->velocity[g] : Vec3::Zero();
+    const Vec3 af = fluid ? fluid->acceleration[g] : Vec3::Zero();
+    const Mat3 tt = tau * tau.transpose();
+    const Mat3 nn = I - tt;
+    const double ma_n = rho_w * area * rod.ca_normal, ma_t = rho_w * area * rod.ca_tangential;
+    const Mat3 m = rod.mass_per_length_kg_m * I + ma_n * nn + ma_t * tt;
+    const Vec3 v = uf - r_t;
+    const double vt = tau.dot(v);
+    const Vec3 v_n = v - vt * tau;
+    Vec3 qd =
+        rho_w * area * ((1 + rod.ca_normal) * (nn * af) + (1 + rod.ca_tangential) * (tt * af));
+    qd += c_n * v_n.norm() * v_n + c_t * std::abs(vt) * vt * tau;
+    out.residual_dynamic.noalias() += wl * sh.n.transpose() * (m * r_tt - qd);
+
+    out.mass.noalias() += wl * sh.n.transpose() * m * sh.n;
+    // dq/dv for v = u - r_t, so dR/dr_t = +dq/dv
+    const Mat3 dn = quadratic_drag_jacobian(c_n, v_n);
+    const Mat3 dq_dv = dn * nn + 2 * c_t * std::abs(vt) * tt;
+    out.damping.noalias() += wl * sh.n.transpose() * dq_dv * sh.n;
+
+    // Dependence on the direction tau(r'): d tau / d r' = N / |r'|.
+    const Mat3 dtau = nn / stretch;
+    // (Ca_t - Ca_n) tau (tau . b): d/dtau = (tau . b) I + tau b^T
+    auto d_ttb = [&](const Vec3& b) -> Mat3 { return tau.dot(b) * I + tau * b.transpose(); };
+    Mat3 dres_dtau = (ma_t - ma_n) * d_ttb(r_tt);
+    dres_dtau -= rho_w * area * (rod.ca_tangential - rod.ca_normal) * d_ttb(af);
+    dres_dtau -= dn * (-d_ttb(v));  // v_n = v - tau (tau . v)
+    dres_dtau -= c_t * std::abs(vt) * (vt * I + 2 * tau * v.transpose());  // |vt| vt tau
+    out.stiffness_dynamic.noalias() += wl * sh.n.transpose() * dres_dtau * dtau * sh.n1;
+  }
+
+  // ---- sea floor: exact integration over the parts of the element below the floor plane.
+  // The penetration is a cubic in xi, the foundation force times A_l of degree 6: Gauss on
+  // each sub-interval integrates it exactly, kink at the touchdown included. The moving
+  // interval ends add nothing to the tangent since the penetration is zero there.
+  if (seabed.enabled) {
+    for (const auto& [x0, x1] : contact_intervals(L, state.u, seabed.depth_m)) {
+      for (int g = 0; g < kGaussPoints; ++g) {
+        const double xi = x0 + (x1 - x0) * rule().xi[g];
+        const double wl = rule().w[g] * (x1 - x0) * L;
+        const ShapeAt sh = shape_at(L, xi);
+        const auto nz = sh.n.row(2);
+        const double delta = -seabed.depth_m - nz.dot(state.u);
+        out.residual_static.noalias() -= wl * kd * delta * nz.transpose();
+        out.stiffness_static.noalias() += wl * kd * nz.transpose() * nz;
+        if (!dynamics) continue;
+        out.residual_dynamic.noalias() += wl * cd * nz.dot(state.u_dot) * nz.transpose();
+        out.damping.noalias() += wl * cd * nz.transpose() * nz;
+      }
+    }
+  }
+
+  const Vec3 t0(state.u(1), state.u(3), state.u(5)), t1(state.u(9), state.u(11), state.u(13));
+  out.tension_start_n = state.u(6) * t0.norm();
+  out.tension_end_n = state.u(14) * t1.norm();
+  return out;
+}
+
+}  // namespace floatsweep::engine::lines

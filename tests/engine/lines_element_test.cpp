@@ -1,0 +1,239 @@
+// The rod element's tangents against central finite differences of its residual, for random
+// states (slack, taut, on the sea floor, in a current), and two exact states: a straight
+// stretched element and a rigid translation.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <random>
+#include <stdexcept>
+
+#include "engine/lines/rod_element.hpp"
+
+namespace ln = floatsweep::engine::lines;
+
+namespace {
+
+using ln::ElementMatrix;
+using ln::ElementVector;
+using ln::Vec3;
+
+ln::RodProperties chain() {
+  ln::RodProperties p;
+  p.ea_n = 384.243e6;
+  p.ei_n_m2 = 2.0e4;  // non-zero so the bending terms are exercised
+  p.mass_per_length_kg_m = 77.7066;
+  p.wet_weight_n_m = 698.094;
+  p.diameter_m = 0.09;
+  p.cd_normal = 1.6;
+  p.cd_tangential = 0.1;
+  p.ca_normal = 1.0;
+  p.ca_tangential = 0.3;
+  return p;
+}
+
+ln::SeabedContact floor_at(double depth) {
+  ln::SeabedContact s;
+  s.depth_m = depth;
+  s.stiffness_pa_per_m = 3.0e6;
+  s.damping_pa_s_per_m = 3.0e5;
+  return s;
+}
+
+// A random state around a straight element from a to b with the given stretch |r'| and
+// lambda; perturbations of a few per cent in the tangents, a few centimetres in positions.
+ln::ElementState random_state(std::mt19937& gen, double L, Vec3 a, Vec3 dir, double stretch,
+                              double lambda) {
+  std::uniform_real_distribution<double> u(-1, 1);
+  ln::ElementState s;
+  dir.normalize();
+  const Vec3 b = a + stretch * L * dir;
+  for (int i = 0; i < 3; ++i) {
+    s.u(ln::position_index(i, 0)) = a(i) + 0.05 * u(gen);
+    s.u(ln::position_index(i, 2)) = b(i) + 0.05 * u(gen);
+    s.u(ln::position_index(i, 1)) = stretch * dir(i) + 0.03 * u(gen);
+    s.u(ln::position_index(i, 3)) = stretch * dir(i) + 0.03 * u(gen);
+  }
+  for (int m = 0; m < 3; ++m) s.u(ln::lambda_index(m)) = lambda * (1 + 0.1 * u(gen));
+  for (int k = 0; k < ln::kElementDofs; ++k) {
+    s.u_dot(k) = 0.5 * u(gen);
+    s.u_ddot(k) = 0.3 * u(gen);
+  }
+  return s;
+}
+
+enum class Part { total, static_only, dynamic_only };
+
+ElementVector residual(double L, const ln::RodProperties& rod, const ln::SeabedContact& sb,
+                       const ln::ElementState& s, const ln::FluidAtGauss* f, Part part) {
+  const auto o = ln::rod_element(L, rod, sb, s, f, part != Part::static_only);
+  if (part == Part::static_only) return o.residual_static;
+  if (part == Part::dynamic_only) return o.residual_dynamic;
+  return o.residual_static + o.residual_dynamic;
+}
+
+// Finite-difference step: relative for the lambda unknowns (1e5-1e6 N), absolute for the
+// positions (m, whatever their distance from the origin), tangents and rates.
+double step(int k, double value) {
+  const bool lam = k == ln::lambda_index(0) || k == ln::lambda_index(1) || k == ln::lambda_index(2);
+  return lam ? 1e-6 * std::max(1.0, std::abs(value)) : 1e-6;
+}
+
+// Central-difference Jacobian of a residual part with respect to u (which = 0), u_dot (1) or
+// u_ddot (2).
+ElementMatrix fd_jacobian(double L, const ln::RodProperties& rod, const ln::SeabedContact& sb,
+                          const ln::ElementState& s, const ln::FluidAtGauss* f, int which,
+                          Part part = Part::total) {
+  ElementMatrix j;
+  for (int k = 0; k < ln::kElementDofs; ++k) {
+    ln::ElementState p = s, m = s;
+    ElementVector* vp = which == 0 ? &p.u : which == 1 ? &p.u_dot : &p.u_ddot;
+    ElementVector* vm = which == 0 ? &m.u : which == 1 ? &m.u_dot : &m.u_ddot;
+    const double h = step(k, (*vp)(k));
+    (*vp)(k) += h;
+    (*vm)(k) -= h;
+    j.col(k) = (residual(L, rod, sb, p, f, part) - residual(L, rod, sb, m, f, part)) / (2 * h);
+  }
+  return j;
+}
+
+// Relative error per row block, so that the small constraint rows are not swamped by the
+// force rows: max over rows of |row error| / |row of the analytic tangent|.
+double row_relative_error(const ElementMatrix& analytic, const ElementMatrix& fd) {
+  double worst = 0;
+  for (int i = 0; i < ln::kElementDofs; ++i) {
+    const double scale = analytic.row(i).norm();
+    if (scale == 0) {
+      worst = std::max(worst, fd.row(i).norm());
+      continue;
+    }
+    worst = std::max(worst, (analytic.row(i) - fd.row(i)).norm() / scale);
+  }
+  return worst;
+}
+
+struct Case {
+  const char* what;
+  double stretch, lambda, z0;  // z0: height of node 1
+  bool current;
+};
+
+class LinesElementTangent : public ::testing::TestWithParam<Case> {};
+
+TEST_P(LinesElementTangent, EveryTangentEqualsTheFiniteDifferenceJacobian) {
+  const Case c = GetParam();
+  std::mt19937 gen(20240611);
+  const double L = 45.1;
+  const auto rod = chain();
+  const auto sb = floor_at(320.0);
+  for (int trial = 0; trial < 5; ++trial) {
+    // nearly horizontal at the floor, inclined otherwise
+    const Vec3 dir = c.z0 < -319 ? Vec3(1, 0.2, 0.002) : Vec3(1, 0.3, 0.6);
+    auto s = random_state(gen, L, Vec3(-400, 10, c.z0), dir, c.stretch, c.lambda);
+    ln::FluidAtGauss fluid;
+    std::uniform_real_distribution<double> u(-1, 1);
+    for (int g = 0; g < ln::kGaussPoints; ++g) {
+      fluid.velocity[g] =
+          c.current ? Vec3(1.2 + 0.2 * u(gen), 0.3 * u(gen), 0.1 * u(gen)) : Vec3::Zero();
+      fluid.acceleration[g] =
+          c.current ? Vec3(0.2 * u(gen), 0.1 * u(gen), 0.3 * u(gen)) : Vec3::Zero();
+    }
+    if (c.z0 < -319) {
+      // touch down inside the element: node 1 5 cm into the floor, node 2 5 cm above it
+      std::uniform_real_distribution<double> small(-1, 1);
+      s.u(ln::position_index(2, 0)) = -320.05 + 0.01 * small(gen);
+      s.u(ln::position_index(2, 2)) = -319.95 + 0.01 * small(gen);
+      s.u(ln::position_index(2, 1)) = 0.1 / L + 0.001 * small(gen);
+      s.u(ln::position_index(2, 3)) = 0.1 / L + 0.001 * small(gen);
+      const auto parts = ln::contact_intervals(L, s.u, sb.depth_m);
+      ASSERT_FALSE(parts.empty()) << c.what;
+      ASSERT_TRUE(parts.front().first > 0 || parts.back().second < 1) << c.what;
+    }
+    // The floor damper acts on the part below the floor plane, whose ends move with U; that
+    // velocity-dependent boundary term is left out of dR/dU on purpose (it is singular where
+    // the line is tangent to the floor), so dR/dU is compared without the damper.
+    auto sb_k = sb;
+    sb_k.damping_pa_s_per_m = 0;
+    const auto o = ln::rod_element(L, rod, sb, s, &fluid, true);
+    const auto ok = ln::rod_element(L, rod, sb_k, s, &fluid, true);
+    const ElementMatrix k = ok.stiffness_static + ok.stiffness_dynamic;
+    EXPECT_LT(row_relative_error(k, fd_jacobian(L, rod, sb_k, s, &fluid, 0)), 2e-6) << c.what;
+    EXPECT_LT(row_relative_error(o.damping, fd_jacobian(L, rod, sb, s, &fluid, 1)), 2e-6) << c.what;
+    EXPECT_LT(row_relative_error(o.mass, fd_jacobian(L, rod, sb, s, &fluid, 2)), 2e-6) << c.what;
+    // the static part alone is usable: its tangent matches its own residual
+    EXPECT_LT(row_relative_error(o.stiffness_static,
+                                 fd_jacobian(L, rod, sb, s, &fluid, 0, Part::static_only)),
+              2e-6)
+        << c.what;
+    // and the dynamic part alone (drag and added mass through tau are small next to the
+    // static terms, so they are checked on their own)
+    const ElementMatrix kd = fd_jacobian(L, rod, sb_k, s, &fluid, 0, Part::dynamic_only);
+    EXPECT_GT(ok.stiffness_dynamic.norm(), 0) << c.what;
+    EXPECT_LT((ok.stiffness_dynamic - kd).norm(), 1e-6 * ok.stiffness_dynamic.norm()) << c.what;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(States, LinesElementTangent,
+                         ::testing::Values(Case{"slack (compressed)", 0.995, -2.0e4, -200, false},
+                                           Case{"taut", 1.003, 9.0e5, -200, false},
+                                           Case{"touching down", 1.001, 4.0e5, -320.05, false},
+                                           Case{"taut in a current", 1.002, 6.0e5, -150, true},
+                                           Case{"touching down in a current", 1.001, 4.0e5, -320.05,
+                                                true}));
+
+TEST(LinesElement, StraightStretchedElementIsInEquilibriumWithItsEndForces) {
+  // w = 0, EI = 0: a straight element stretched by e carries T = EA e; lambda = T / (1 + e).
+  auto rod = chain();
+  rod.wet_weight_n_m = 0;
+  rod.ei_n_m2 = 0;
+  ln::SeabedContact none;
+  none.enabled = false;
+  const double L = 30, e = 0.02, T = rod.ea_n * e, lam = T / (1 + e);
+  const Vec3 t = Vec3(2, -1, 2).normalized() * (1 + e);
+  ln::ElementState s;
+  for (int i = 0; i < 3; ++i) {
+    s.u(ln::position_index(i, 0)) = 5.0 * i;
+    s.u(ln::position_index(i, 1)) = t(i);
+    s.u(ln::position_index(i, 2)) = 5.0 * i + L * t(i);
+    s.u(ln::position_index(i, 3)) = t(i);
+  }
+  for (int m = 0; m < 3; ++m) s.u(ln::lambda_index(m)) = lam;
+  const auto o = ln::rod_element(L, rod, none, s, nullptr, false);
+  const Vec3 force = lam * t;  // section force, pulls node 2 outwards
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_NEAR(o.residual_static(ln::position_index(i, 0)), -force(i), 1e-6 * T);
+    EXPECT_NEAR(o.residual_static(ln::position_index(i, 2)), force(i), 1e-6 * T);
+    EXPECT_NEAR(o.residual_static(ln::position_index(i, 1)), 0, 1e-6 * T * L);
+    EXPECT_NEAR(o.residual_static(ln::position_index(i, 3)), 0, 1e-6 * T * L);
+  }
+  for (int m = 0; m < 3; ++m) EXPECT_NEAR(o.residual_static(ln::lambda_index(m)), 0, 1e-12 * L);
+  EXPECT_NEAR(o.tension_start_n, T, 1e-9 * T);
+  EXPECT_NEAR(o.tension_end_n, T, 1e-9 * T);
+}
+
+TEST(LinesElement, WeightIsDistributedAsConsistentNodalLoads) {
+  // Sum of the vertical position rows of a slack-free, tension-free element = w L.
+  auto rod = chain();
+  ln::SeabedContact none;
+  none.enabled = false;
+  ln::ElementState s;
+  const double L = 12;
+  s.u(ln::position_index(0, 1)) = s.u(ln::position_index(0, 3)) = 1;
+  s.u(ln::position_index(0, 2)) = L;
+  const auto o = ln::rod_element(L, rod, none, s, nullptr, false);
+  const double fz =
+      o.residual_static(ln::position_index(2, 0)) + o.residual_static(ln::position_index(2, 2));
+  EXPECT_NEAR(fz, rod.wet_weight_n_m * L, 1e-9 * rod.wet_weight_n_m * L);
+  // consistent moments: w L^2 / 12 with opposite signs at the ends
+  EXPECT_NEAR(o.residual_static(ln::position_index(2, 1)), rod.wet_weight_n_m * L * L / 12, 1e-6);
+  EXPECT_NEAR(o.residual_static(ln::position_index(2, 3)), -rod.wet_weight_n_m * L * L / 12, 1e-6);
+}
+
+TEST(LinesElement, RejectsFriction) {
+  ln::SeabedContact sb = floor_at(100);
+  sb.friction = 0.5;
+  EXPECT_THROW(ln::rod_element(10, chain(), sb, ln::ElementState{}, nullptr, false),
+               std::invalid_argument);
+}
+
+}  // namespace
