@@ -7,6 +7,7 @@
 #include "engine/post/spectrum.hpp"
 #include "engine/post/statistics.hpp"
 #include "engine/system/system.hpp"
+#include "scheduler/load_hydro.hpp"
 
 namespace floatsweep::scheduler {
 namespace {
@@ -62,7 +63,7 @@ RunOutcome run_case(const model::Case& c, const RunOptions& options) {
   out.results.id = case_id_from_name(c.name);
   out.results.input_yaml = c.source_text;
 
-  engine::system::System sys = engine::system::build_system(c);
+  engine::system::System sys = build_case_system(c);
   engine::analysis::StaticOptions sopt;
   sopt.tolerance = std::min(1e-10, c.analysis.newton_tolerance);
   out.statics = engine::analysis::solve_statics(sys, sys.initial_q(), sopt);

@@ -31,6 +31,10 @@ class BodyComponent : public system::Component {
   const core::Vec6& initial_position() const { return q0_; }
   /// Body-axes mass matrix about the reference point (rigid + added), kg, kg m, kg m^2.
   const core::Mat6& mass_matrix() const { return mass_body_; }
+  /// Adds a restoring matrix (N/m, N, N m/rad) on q - q0: the WAMIT hydrostatics, when the
+  /// case asks for them, are added this way by build_system.
+  void add_restoring(const core::Mat6& c) { restoring_ += c; }
+  const core::Mat6& restoring() const { return restoring_; }
   double weight_n() const { return weight_n_; }
   const core::Vec3& cog_m() const { return cog_m_; }
 

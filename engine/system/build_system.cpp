@@ -1,6 +1,9 @@
+#include <algorithm>
 #include <map>
+#include <stdexcept>
 
 #include "engine/bodies/added_mass_coupling.hpp"
+#include "engine/hydro/hydro_component.hpp"
 #include "engine/system/system.hpp"
 
 namespace floatsweep::engine::system {
@@ -17,17 +20,17 @@ namespace {
 
 void check_supported(const model::Case& c) {
   const auto& env = c.environment;
-  if (env.waves.spectrum != model::WaveSpectrum::none) {
-    unsupported(c, {}, "environment.waves", "waves (they arrive with the hydrodynamics issue)");
+  const bool any_hydro =
+      std::any_of(c.bodies.begin(), c.bodies.end(), [](const auto& b) { return !b.hydro.set.empty(); });
+  if (env.waves.spectrum != model::WaveSpectrum::none && !any_hydro) {
+    unsupported(c, {}, "environment.waves",
+                "waves on bodies without a hydro data set (nothing for them to act on)");
   }
   if (env.wind.spectrum != model::WindSpectrum::none) {
     unsupported(c, {}, "environment.wind", "wind loads (they arrive with the hydrodynamics)");
   }
   if (!env.current.profile.empty()) {
     unsupported(c, {}, "environment.current", "current loads (they arrive with the hydrodynamics)");
-  }
-  if (!c.hydro.empty()) {
-    unsupported(c, c.hydro.front().where, "hydro", "WAMIT data sets (not read yet)");
   }
   if (!c.lines.empty()) {
     unsupported(c, c.lines.front().where, "lines", "mooring lines (the line model is not in yet)");
@@ -36,16 +39,13 @@ void check_supported(const model::Case& c) {
     unsupported(c, c.analysis.where, "analysis.interaction",
                 "interaction: iteration (only none and combined so far)");
   }
-  if (c.analysis.wave_drift != model::WaveDrift::none) {
-    unsupported(c, c.analysis.where, "analysis.wave_drift", "wave drift forces");
+  if (c.analysis.wave_drift != model::WaveDrift::none &&
+      env.waves.spectrum == model::WaveSpectrum::none) {
+    unsupported(c, c.analysis.where, "analysis.wave_drift", "wave drift without waves");
   }
   for (std::size_t i = 0; i < c.bodies.size(); ++i) {
     const auto& b = c.bodies[i];
     const std::string at = "bodies[" + b.name + "]";
-    if (!b.hydro.set.empty()) unsupported(c, b.where, at + ".hydro", "a hydro data set");
-    if (b.hydrostatics == model::HydrostaticsSource::wamit) {
-      unsupported(c, b.where, at + ".hydrostatics", "hydrostatics: wamit");
-    }
     if (b.wind.model != model::HullLoadModel::none) {
       unsupported(c, b.where, at + ".wind", "hull wind loads");
     }
@@ -73,12 +73,73 @@ void System::end_step(double t_s, const core::VecX& q, const core::VecX& v) {
   for (auto& c : components_) c->end_step(t_s, q, v);
 }
 
-System build_system(const model::Case& c) {
+namespace {
+
+// One HydroSetComponent per data set that bodies use; the WAMIT hydrostatics go to the bodies.
+void add_hydro(const model::Case& c, const HydroLibrary& library,
+               const std::map<std::string, int>& offset_of,
+               std::vector<bodies::BodyComponent*>& body_components,
+               std::vector<std::unique_ptr<Component>>& components) {
+  for (const auto& set : c.hydro) {
+    std::vector<hydro::HydroLink> links;
+    const auto found = library.find(set.name);
+    for (std::size_t i = 0; i < c.bodies.size(); ++i) {
+      const auto& b = c.bodies[i];
+      if (b.hydro.set != set.name) continue;
+      if (found == library.end()) {
+        throw std::invalid_argument("build_system: hydro set '" + set.name + "' not loaded");
+      }
+      const auto& db = *found->second;
+      if (b.hydro.body > db.body_count) {
+        core::SourceLocation at = b.where;
+        at.key_path = "bodies[" + b.name + "].hydro.body";
+        throw core::InputError(at,
+                               "a body of data set '" + set.name + "' (1 to " +
+                                   std::to_string(db.body_count) + ")",
+                               std::to_string(b.hydro.body));
+      }
+      hydro::HydroLink link;
+      link.set_body = b.hydro.body - 1;
+      link.offset = offset_of.at(b.name);
+      link.name = b.name;
+      // A single-body data set has its WAMIT origin at the body: take the wave phase at the
+      // body's initial position. A multi-body set's frame is the case's own.
+      if (db.body_count == 1) link.phase_origin_m = b.position.head<2>();
+      links.push_back(link);
+      if (b.hydrostatics == model::HydrostaticsSource::wamit) {
+        if (!db.hydrostatics) {
+          core::SourceLocation at = b.where;
+          at.key_path = "bodies[" + b.name + "].hydrostatics";
+          throw core::InputError(at, "a data set with ROOT.hst for 'hydrostatics: wamit'",
+                                 "no .hst in " + db.root);
+        }
+        body_components[i]->add_restoring(
+            db.hydrostatics->block<6, 6>(6 * link.set_body, 6 * link.set_body));
+      }
+    }
+    if (links.empty()) continue;
+    hydro::HydroSetOptions opt;
+    opt.interaction = c.analysis.interaction;
+    opt.drift = c.analysis.wave_drift;
+    opt.memory_s = set.memory_s;
+    opt.time_step_s = c.analysis.type == model::AnalysisType::statics ? 0.0 : c.analysis.time_step_s;
+    opt.waves = c.environment.waves.spectrum != model::WaveSpectrum::none;
+    core::SourceLocation at = set.where;
+    if (at.key_path.empty()) at.key_path = "hydro[" + set.name + "]";
+    components.push_back(std::make_unique<hydro::HydroSetComponent>(
+        "hydro " + set.name, found->second, links, c.environment, opt, at));
+  }
+}
+
+}  // namespace
+
+System build_system(const model::Case& c, const HydroLibrary& hydro) {
   check_supported(c);
   System sys;
   const double duration =
       c.analysis.type == model::AnalysisType::statics ? 0.0 : c.analysis.duration_s;
   std::map<std::string, int> offset_of;
+  std::vector<bodies::BodyComponent*> body_components;
   const int n = 6 * static_cast<int>(c.bodies.size());
   sys.q0_ = core::VecX::Zero(n);
   for (std::size_t i = 0; i < c.bodies.size(); ++i) {
@@ -93,8 +154,10 @@ System build_system(const model::Case& c) {
     sys.q0_.segment<6>(offset) = b.position;
     auto body = std::make_unique<bodies::BodyComponent>(b, c.environment, offset, duration);
     sys.bodies_.push_back(body.get());
+    body_components.push_back(body.get());
     sys.components_.push_back(std::move(body));
   }
+  add_hydro(c, hydro, offset_of, body_components, sys.components_);
   for (const auto& m : c.added_mass_coupling) {
     sys.components_.push_back(std::make_unique<bodies::AddedMassCoupling>(
         "added mass " + m.body_a + "-" + m.body_b, offset_of.at(m.body_a), offset_of.at(m.body_b),

@@ -2,16 +2,22 @@
 // The assembled model: its unknowns (6 per body for now), which are fixed, and the
 // components that add forces to them. Built once from the Model by build_system().
 
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "engine/bodies/body_component.hpp"
 #include "engine/connections/spring.hpp"
+#include "engine/hydro/hydro_database.hpp"
 #include "engine/model/model.hpp"
 #include "engine/system/assembly.hpp"
 
 namespace floatsweep::engine::system {
+
+/// The WAMIT data sets of a case, by their name in the case's `hydro` list; io reads them
+/// (scheduler/load_hydro.hpp) so that the engine itself never touches a file.
+using HydroLibrary = std::map<std::string, std::shared_ptr<const hydro::HydroDatabase>>;
 
 class System {
  public:
@@ -33,8 +39,8 @@ class System {
   const std::vector<const connections::Spring*>& springs() const { return springs_; }
 
   /// Builds the system of a case; throws core::InputError for what the Model allows but the
-  /// engine cannot run yet (waves, lines, hydro data sets ...), located at the key.
-  friend System build_system(const model::Case& c);
+  /// engine cannot run yet (wind, current, lines ...), located at the key.
+  friend System build_system(const model::Case& c, const HydroLibrary& hydro);
 
  private:
   std::vector<std::string> dof_names_;
@@ -45,6 +51,7 @@ class System {
   std::vector<const connections::Spring*> springs_;
 };
 
-System build_system(const model::Case& c);
+/// `hydro` must hold every data set the case's bodies use (std::invalid_argument otherwise).
+System build_system(const model::Case& c, const HydroLibrary& hydro = {});
 
 }  // namespace floatsweep::engine::system

@@ -7,6 +7,7 @@
 #include "engine/system/system.hpp"
 #include "io/case_reader.hpp"
 #include "io/json_writer.hpp"
+#include "scheduler/load_hydro.hpp"
 #include "scheduler/cli/commands.hpp"
 #include "scheduler/cli/exit_codes.hpp"
 
@@ -24,7 +25,7 @@ core::Vec6 position_in_degrees(const core::VecX& q, int offset) {
 
 int static_command(const std::string& case_path, bool json) {
   const model::Case c = io::read_case(case_path);
-  const engine::system::System sys = engine::system::build_system(c);
+  const engine::system::System sys = scheduler::build_case_system(c);
   const auto result = engine::analysis::solve_statics(sys, sys.initial_q());
   const core::VecX zero = core::VecX::Zero(sys.size());
   if (json) {

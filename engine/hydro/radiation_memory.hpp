@@ -1,0 +1,47 @@
+#pragma once
+// The radiation memory force of Cummins' equation, mu(t) = int_0^t K(t - tau) nu(tau) d tau,
+// for the stacked body-axes velocities nu of the bodies of one data set, by the trapezoidal rule
+// on the integrator's own time grid, truncated at the memory length T_m = M h:
+//   mu_{n+1} = h [ K_0 nu_{n+1} / 2 + sum_{k=1}^{M-1} K_k nu_{n+1-k} + K_M nu_{n+1-M} / 2 ],
+// with the bodies at rest before t = 0. The generalised-alpha integrator needs mu at
+// t_n + (1 - alpha_f) h; mu is linear in the velocity history, so
+//   mu_f = (1 - alpha_f) mu_{n+1} + alpha_f mu_n = (h/2) K_0 nu_f + c,
+// where nu_f is the velocity at that instant and c is fixed for the step. The cost per step is
+// M products with 6n x 6n matrices.
+
+#include <Eigen/Dense>
+#include <vector>
+
+#include "engine/hydro/retardation.hpp"
+
+namespace floatsweep::engine::hydro {
+
+class RadiationMemory {
+ public:
+  /// k.dt_s must be the time step of the run; k.k.size() = M + 1.
+  explicit RadiationMemory(RetardationFunctions k);
+
+  /// The velocity at t = 0 (m/s, rad/s, body axes, stacked); everything before it is rest.
+  void start(const Eigen::VectorXd& nu0);
+  /// Prepares the step from the last committed state.
+  void begin_step(double alpha_f);
+  /// mu at the step's intermediate instant for the velocity nu_f there (N, N m).
+  Eigen::VectorXd force(const Eigen::VectorXd& nu_f) const;
+  /// d force / d nu_f = (h/2) K_0.
+  const Eigen::MatrixXd& tangent() const { return half_h_k0_; }
+  /// Commits the converged velocity at the end of the step.
+  void end_step(const Eigen::VectorXd& nu_next);
+
+  double memory_s() const { return k_.dt_s * static_cast<double>(k_.k.size() - 1); }
+
+ private:
+  RetardationFunctions k_;
+  Eigen::MatrixXd half_h_k0_;
+  std::vector<Eigen::VectorXd> history_;  ///< ring buffer: history_[(head_ - i) mod size] = nu_{n-i}
+  std::size_t head_ = 0;
+  std::size_t filled_ = 0;  ///< how many committed velocities the buffer holds
+  Eigen::VectorXd mu_n_, nu_n_, sum_, constant_;
+  double alpha_f_ = 0.5;
+};
+
+}  // namespace floatsweep::engine::hydro

@@ -1,0 +1,80 @@
+#pragma once
+// First- and second-order wave loads on the bodies of one WAMIT data set, in each body's own
+// axes (WAMIT modes), per unit of the wave record's complex amplitudes
+//   A_j = a_j exp(i (eps_j - k_j (x0 cos beta + y0 sin beta))),  z_j(t) = A_j exp(i w_j t),
+// where (x0, y0) is the body's phase reference (its initial position for a single-body data
+// set, whose WAMIT origin is the body's own; the global origin for a multi-body set, whose
+// bodies WAMIT placed itself):
+//   first order   F1(t) = Re sum_j X_j(beta_rel) z_j(t)                     (WAMIT Re{X e^{iwt}})
+//   mean drift    Fm    = sum_j |A_j|^2 D(w_j, beta_rel)
+//   Newman        F2(t) = Re[ P conj(Pt) ],  P = sum_j sgn(D_j) sqrt|D_j| z_j, Pt = sum_j sqrt|D_j| z_j
+//                 (Q_jk ~ sgn(D_j) sqrt|D_j D_k|; exactly |P|^2 when all D_j share a sign)
+//   full QTF      F2(t) = Re sum_j sum_k z_j conj(z_k) Q(w_j, w_k)  (WAMIT .12d, whole square)
+//                        = sum_r lambda_r |sum_j U_jr z_j|^2  with Q = U diag(lambda) U^H,
+//                 eigenvalues kept until the dropped ones sum to 1e-6 of sum |lambda| (the
+//                 precomputation that makes the double sum cost a few single sums).
+// The time average of F2 is Fm in every model. beta_rel = beta - yaw; the first-order
+// transfer functions and the mean drift are re-interpolated when the yaw has moved more than
+// kHeadingRefreshDeg since they were last taken; the full QTF stays at the initial relative
+// heading (WAMIT tabulates it at given headings only).
+
+#include <Eigen/Dense>
+#include <complex>
+#include <string>
+#include <vector>
+
+#include "engine/environment/wave_components.hpp"
+#include "engine/hydro/hydro_database.hpp"
+#include "engine/model/model.hpp"
+
+namespace floatsweep::engine::hydro {
+
+/// Yaw change (deg) after which the heading-dependent data are interpolated again.
+inline constexpr double kHeadingRefreshDeg = 0.5;
+
+class WaveLoads {
+ public:
+  /// set_bodies: 0-based body indices in the data set; phase_origin_m: (x0, y0) per body.
+  /// Throws core::InputError (at `where`) when the record's frequencies or heading are not
+  /// covered by the data, or when the drift model needs data the set does not have.
+  WaveLoads(const HydroDatabase& db, std::vector<int> set_bodies,
+            std::vector<Eigen::Vector2d> phase_origin_m,
+            std::vector<environment::WaveComponent> components, double heading_deg,
+            model::WaveDrift drift, const core::SourceLocation& where);
+
+  int bodies() const { return static_cast<int>(set_bodies_.size()); }
+  /// Re-interpolates body i's heading-dependent data if its yaw (rad) has moved enough.
+  /// Throws core::InputError if the relative heading leaves the data's range.
+  void update_heading(int i, double yaw_rad);
+
+  /// Loads at time t (s), stacked 6 per body, body axes (N, N m): first order, and second
+  /// order (mean drift included) for the case's drift model.
+  void evaluate(double t_s, Eigen::VectorXd& first, Eigen::VectorXd& second) const;
+  /// The time-averaged load (mean drift), stacked 6 per body: what the statics sees.
+  const Eigen::VectorXd& mean() const { return mean_; }
+  /// Retained rank of the full QTF per body and mode (0 when not used): for the benchmark.
+  const std::vector<int>& qtf_rank() const { return qtf_rank_; }
+
+ private:
+  void interpolate_body(int i, double beta_rel_deg);
+  void build_qtf(int i, double beta_rel_deg);
+
+  const HydroDatabase& db_;
+  std::vector<int> set_bodies_;
+  std::vector<environment::WaveComponent> comp_;
+  double heading_deg_;
+  model::WaveDrift drift_;
+  core::SourceLocation where_;
+  std::vector<double> yaw_cached_deg_;
+  // Per body i and component j.
+  std::vector<std::vector<std::complex<double>>> amp_;        ///< A_ij
+  std::vector<std::vector<Eigen::Matrix<std::complex<double>, 6, 1>>> x_;  ///< X_ij
+  std::vector<std::vector<Eigen::Matrix<double, 6, 1>>> d_;   ///< D_ij (mean drift)
+  // Full QTF, per body i and mode m: kept eigenvalues and the vectors U_jr A_ij.
+  std::vector<std::vector<Eigen::VectorXd>> qtf_lambda_;
+  std::vector<std::vector<Eigen::MatrixXcd>> qtf_c_;
+  std::vector<int> qtf_rank_;
+  Eigen::VectorXd mean_;
+};
+
+}  // namespace floatsweep::engine::hydro
