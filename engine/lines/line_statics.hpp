@@ -40,9 +40,9 @@ struct LineStaticsProblem {
 /// Newton controls.
 struct LineStaticsOptions {
   double tolerance = 1e-10;  ///< on the scaled residual, max norm (force / T_ref, strain)
-  int max_iterations = 50;  ///< Newton iterations per load step
-  int load_steps = 1;       ///< initial number of equal gravity steps to full weight
-  int max_step_cuts = 8;    ///< halvings of a load step that fails before giving up
+  int max_iterations = 50;   ///< Newton iterations per load step
+  int load_steps = 1;        ///< initial number of equal gravity steps to full weight
+  int max_step_cuts = 8;     ///< halvings of a load step that fails before giving up
 };
 
 /// The equilibrium.

@@ -72,11 +72,12 @@ ElementVector residual(double L, const ln::RodProperties& rod, const ln::SeabedC
   return o.residual_static + o.residual_dynamic;
 }
 
-// Finite-difference step: relative for the lambda unknowns (1e5-1e6 N), absolute for the
-// positions (m, whatever their distance from the origin), tangents and rates.
+// Finite-difference step: absolute for the positions (m, whatever their distance from the
+// origin), tangents and rates; for lambda (1e4-1e6 N), in which the residual is linear, a
+// large relative step keeps round-off out of the small dG/dlambda block.
 double step(int k, double value) {
   const bool lam = k == ln::lambda_index(0) || k == ln::lambda_index(1) || k == ln::lambda_index(2);
-  return lam ? 1e-6 * std::max(1.0, std::abs(value)) : 1e-6;
+  return lam ? 1e-3 * std::max(1.0, std::abs(value)) : 1e-6;
 }
 
 // Central-difference Jacobian of a residual part with respect to u (which = 0), u_dot (1) or
@@ -97,17 +98,27 @@ ElementMatrix fd_jacobian(double L, const ln::RodProperties& rod, const ln::Seab
   return j;
 }
 
-// Relative error per row block, so that the small constraint rows are not swamped by the
-// force rows: max over rows of |row error| / |row of the analytic tangent|.
+// Relative error per row and per column kind (positions, tangents, lambdas), so that small
+// blocks such as dG/dlambda (L/EA) are not swamped by the large ones in the same row: the
+// largest |analytic - fd| / |analytic| over these blocks, with a floor of 1e-12 of the row
+// for blocks that vanish.
 double row_relative_error(const ElementMatrix& analytic, const ElementMatrix& fd) {
+  auto kind = [](int k) {
+    if (k == ln::lambda_index(0) || k == ln::lambda_index(1) || k == ln::lambda_index(2)) return 2;
+    return (k % 8) % 2;  // 0 position, 1 tangent
+  };
   double worst = 0;
   for (int i = 0; i < ln::kElementDofs; ++i) {
-    const double scale = analytic.row(i).norm();
-    if (scale == 0) {
-      worst = std::max(worst, fd.row(i).norm());
-      continue;
+    const double row = std::max(analytic.row(i).norm(), 1e-300);
+    for (int b = 0; b < 3; ++b) {
+      double a2 = 0, e2 = 0;
+      for (int k = 0; k < ln::kElementDofs; ++k) {
+        if (kind(k) != b) continue;
+        a2 += analytic(i, k) * analytic(i, k);
+        e2 += (analytic(i, k) - fd(i, k)) * (analytic(i, k) - fd(i, k));
+      }
+      worst = std::max(worst, std::sqrt(e2) / std::max(std::sqrt(a2), 1e-12 * row));
     }
-    worst = std::max(worst, (analytic.row(i) - fd.row(i)).norm() / scale);
   }
   return worst;
 }
@@ -227,6 +238,23 @@ TEST(LinesElement, WeightIsDistributedAsConsistentNodalLoads) {
   // consistent moments: w L^2 / 12 with opposite signs at the ends
   EXPECT_NEAR(o.residual_static(ln::position_index(2, 1)), rod.wet_weight_n_m * L * L / 12, 1e-6);
   EXPECT_NEAR(o.residual_static(ln::position_index(2, 3)), -rod.wet_weight_n_m * L * L / 12, 1e-6);
+}
+
+TEST(LinesElement, RodPropertiesFromALineType) {
+  floatsweep::model::LineType t;
+  t.name = "chain";
+  t.diameter_m = 0.09;
+  t.mass_per_length_kg_m = 77.7066;
+  t.ea_n = 384.243e6;
+  t.cd_normal = 1.6;
+  const auto a = ln::rod_properties(t, 1025, 9.80665);  // weight from mass and displacement
+  EXPECT_NEAR(a.wet_weight_n_m, (77.7066 - 1025 * std::numbers::pi * 0.09 * 0.09 / 4) * 9.80665,
+              1e-9);
+  EXPECT_EQ(a.cd_normal, 1.6);
+  t.weight_in_water_n_m = 698.094;  // given: used as is
+  EXPECT_EQ(ln::rod_properties(t, 1025, 9.80665).wet_weight_n_m, 698.094);
+  t.ea_n = 0;
+  EXPECT_THROW(ln::rod_properties(t, 1025, 9.80665), std::invalid_argument);
 }
 
 TEST(LinesElement, RejectsFriction) {
