@@ -26,3 +26,13 @@ foreach(py ${PY_TESTS})
   set_tests_properties(cli.${stem} PROPERTIES TIMEOUT 300
                        ENVIRONMENT "FLOATSWEEP_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 endforeach()
+
+# Micro-benchmarks (scripts/bench runs them; never part of ctest).
+if(FLOATSWEEP_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_executable(bench_loads bench/loads_bench.cpp)
+  target_link_libraries(bench_loads PRIVATE fs_scheduler benchmark::benchmark)
+  target_compile_definitions(bench_loads PRIVATE
+    FLOATSWEEP_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+  set_target_properties(bench_loads PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+endif()

@@ -12,8 +12,6 @@ namespace {
 
 using Complex = std::complex<double>;
 constexpr double kDeg = 180.0 / std::numbers::pi;
-// Share of sum |lambda| that the dropped QTF eigenvalues may hold.
-constexpr double kQtfDroppedShare = 1e-6;
 
 std::string range_text(const std::vector<double>& v) {
   std::ostringstream s;
@@ -75,16 +73,17 @@ WaveLoads::WaveLoads(const HydroDatabase& db, std::vector<int> set_bodies,
   amp_.resize(nb);
   x_.resize(nb);
   d_.resize(nb);
-  qtf_lambda_.resize(nb);
-  qtf_c_.resize(nb);
-  qtf_rank_.assign(6 * nb, 0);
   yaw_cached_deg_.assign(nb, 0.0);
   mean_ = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(6 * nb));
+  sqrt_d_.resize(nb);
+  signed_sqrt_d_.resize(nb);
   for (std::size_t i = 0; i < nb; ++i) {
     const Eigen::Vector2d o = phase_origin_m[i];
-    for (const auto& c : comp_) {
+    amp_[i].resize(static_cast<Eigen::Index>(comp_.size()));
+    for (std::size_t j = 0; j < comp_.size(); ++j) {
+      const auto& c = comp_[j];
       const double phase = c.phase_rad - c.wavenumber_rad_m * (o.x() * cb + o.y() * sb);
-      amp_[i].push_back(std::polar(c.amplitude_m, phase));
+      amp_[i](static_cast<Eigen::Index>(j)) = std::polar(c.amplitude_m, phase);
     }
     interpolate_body(static_cast<int>(i), heading_deg_);
     if (drift_ == model::WaveDrift::full_qtf) build_qtf(static_cast<int>(i), heading_deg_);
@@ -94,8 +93,9 @@ WaveLoads::WaveLoads(const HydroDatabase& db, std::vector<int> set_bodies,
 void WaveLoads::interpolate_body(int i, double beta_rel_deg) {
   const std::size_t ii = static_cast<std::size_t>(i);
   const Eigen::Index m0 = 6 * set_bodies_[ii];
-  x_[ii].clear();
-  d_[ii].clear();
+  const Eigen::Index n = static_cast<Eigen::Index>(comp_.size());
+  x_[ii].resize(n, 6);
+  d_[ii] = Eigen::MatrixXd::Zero(n, 6);
   Eigen::Matrix<double, 6, 1> mean = Eigen::Matrix<double, 6, 1>::Zero();
   MeanDrift from_qtf;
   const MeanDrift* md = nullptr;
@@ -107,67 +107,73 @@ void WaveLoads::interpolate_body(int i, double beta_rel_deg) {
       md = &from_qtf;
     }
   }
-  for (std::size_t j = 0; j < comp_.size(); ++j) {
-    const double w = comp_[j].omega_rad_s;
-    x_[ii].push_back(interpolate_excitation(*db_.excitation, w, beta_rel_deg).x.segment<6>(m0));
-    Eigen::Matrix<double, 6, 1> d = Eigen::Matrix<double, 6, 1>::Zero();
-    if (md) d = interpolate_mean_drift(*md, w, beta_rel_deg).f.segment<6>(m0);
-    d_[ii].push_back(d);
-    mean += std::norm(amp_[ii][j]) * d;
+  for (Eigen::Index j = 0; j < n; ++j) {
+    const double w = comp_[static_cast<std::size_t>(j)].omega_rad_s;
+    x_[ii].row(j) =
+        interpolate_excitation(*db_.excitation, w, beta_rel_deg).x.segment<6>(m0).transpose();
+    if (md) d_[ii].row(j) = interpolate_mean_drift(*md, w, beta_rel_deg).f.segment<6>(m0).transpose();
+    mean += std::norm(amp_[ii](j)) * d_[ii].row(j).transpose();
   }
+  sqrt_d_[ii] = d_[ii].cwiseAbs().cwiseSqrt();
+  signed_sqrt_d_[ii] = d_[ii].cwiseSign().cwiseProduct(sqrt_d_[ii]);
   mean_.segment<6>(6 * i) = mean;
 }
 
 void WaveLoads::build_qtf(int i, double beta_rel_deg) {
   const std::size_t ii = static_cast<std::size_t>(i);
-  const Eigen::Index n = static_cast<Eigen::Index>(comp_.size());
-  const Eigen::Index m0 = 6 * set_bodies_[ii];
-  std::vector<Eigen::MatrixXcd> q(6, Eigen::MatrixXcd::Zero(n, n));
-  for (Eigen::Index j = 0; j < n; ++j) {
-    for (Eigen::Index k = 0; k < n; ++k) {
-      const auto s = interpolate_qtf(*db_.difference_qtf, beta_rel_deg,
-                                     comp_[static_cast<std::size_t>(j)].omega_rad_s,
-                                     comp_[static_cast<std::size_t>(k)].omega_rad_s);
-      for (int m = 0; m < 6; ++m) q[static_cast<std::size_t>(m)](j, k) = s.q(m0 + m);
-    }
+  const Qtf& qtf = *db_.difference_qtf;
+  // The tabulated heading (interpolate_qtf throws a located error for any other).
+  (void)interpolate_qtf(qtf, beta_rel_deg, qtf.omega_rad_s.front(), qtf.omega_rad_s.front());
+  std::size_t h = 0;
+  for (std::size_t k = 0; k < qtf.headings_deg.size(); ++k) {
+    if (std::abs(std::remainder(beta_rel_deg - qtf.headings_deg[k], 360.0)) <
+        std::abs(std::remainder(beta_rel_deg - qtf.headings_deg[h], 360.0)))
+      h = k;
   }
-  qtf_lambda_[ii].assign(6, Eigen::VectorXd());
-  qtf_c_[ii].assign(6, Eigen::MatrixXcd());
+  if (qtf_weights_.empty()) {
+    // Interpolation weights of each component on the QTF grid, with the grid compacted to
+    // the frequencies actually touched.
+    std::vector<int> compact(qtf.omega_rad_s.size(), -1);
+    std::vector<std::size_t> used;
+    auto index_of = [&](std::size_t g) {
+      if (compact[g] < 0) {
+        compact[g] = static_cast<int>(used.size());
+        used.push_back(g);
+      }
+      return compact[g];
+    };
+    for (const auto& c : comp_) {
+      const GridPoint g = locate(qtf.omega_rad_s, c.omega_rad_s);
+      qtf_weights_.push_back({index_of(g.lo), index_of(g.hi), 1.0 - g.t, g.t});
+    }
+    qtf_grid_ = static_cast<int>(used.size());
+    qtf_used_ = used;
+  }
+  const Eigen::Index g = qtf_grid_;
+  const Eigen::Index m0 = 6 * set_bodies_[ii];
+  qtf_block_.resize(set_bodies_.size());
+  qtf_block_[ii].assign(6, Eigen::MatrixXcd());
   Eigen::VectorXd mean = Eigen::VectorXd::Zero(6);
   for (int m = 0; m < 6; ++m) {
-    const std::size_t mm = static_cast<std::size_t>(m);
-    const Eigen::MatrixXcd h = 0.5 * (q[mm] + q[mm].adjoint());  // Hermitian by construction
-    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXcd> eig(h);
-    const Eigen::VectorXd lambda = eig.eigenvalues();
-    std::vector<Eigen::Index> order(static_cast<std::size_t>(n));
-    for (Eigen::Index r = 0; r < n; ++r) order[static_cast<std::size_t>(r)] = r;
-    std::sort(order.begin(), order.end(), [&](Eigen::Index a, Eigen::Index b) {
-      return std::abs(lambda(a)) > std::abs(lambda(b));
-    });
-    const double total = lambda.cwiseAbs().sum();
-    double kept = 0.0;
-    std::vector<Eigen::Index> keep;
-    for (Eigen::Index r : order) {
-      if (total <= 0.0 || total - kept <= kQtfDroppedShare * total) break;
-      keep.push_back(r);
-      kept += std::abs(lambda(r));
-    }
-    const Eigen::Index rank = static_cast<Eigen::Index>(keep.size());
-    qtf_lambda_[ii][mm].resize(rank);
-    qtf_c_[ii][mm].resize(n, rank);
-    for (Eigen::Index r = 0; r < rank; ++r) {
-      qtf_lambda_[ii][mm](r) = lambda(keep[static_cast<std::size_t>(r)]);
-      for (Eigen::Index j = 0; j < n; ++j) {
-        qtf_c_[ii][mm](j, r) =
-            eig.eigenvectors()(j, keep[static_cast<std::size_t>(r)]) * amp_[ii][static_cast<std::size_t>(j)];
+    const Eigen::MatrixXcd& full = qtf.q[h][static_cast<std::size_t>(m0 + m)];
+    Eigen::MatrixXcd block(g, g);
+    for (Eigen::Index a = 0; a < g; ++a) {
+      for (Eigen::Index b = 0; b < g; ++b) {
+        block(a, b) = full(static_cast<Eigen::Index>(qtf_used_[static_cast<std::size_t>(a)]),
+                           static_cast<Eigen::Index>(qtf_used_[static_cast<std::size_t>(b)]));
       }
     }
-    qtf_rank_[6 * ii + mm] = static_cast<int>(rank);
-    // The mean of the QTF model is sum_j |A_j|^2 Q_jj: use it, so statics and the dynamic
-    // record agree exactly.
-    for (Eigen::Index j = 0; j < n; ++j) {
-      mean(m) += std::norm(amp_[ii][static_cast<std::size_t>(j)]) * h(j, j).real();
+    if (block.isZero()) continue;  // a mode the heading does not load
+    // The mean of the model is sum_j |A_j|^2 Q(w_j, w_j), the same bilinear form on the diagonal.
+    for (std::size_t j = 0; j < comp_.size(); ++j) {
+      const auto& wj = qtf_weights_[j];
+      const double qjj = (wj.w_lo * wj.w_lo * block(wj.lo, wj.lo) +
+                          wj.w_lo * wj.w_hi * (block(wj.lo, wj.hi) + block(wj.hi, wj.lo)) +
+                          wj.w_hi * wj.w_hi * block(wj.hi, wj.hi))
+                             .real();
+      mean(m) += std::norm(amp_[ii](static_cast<Eigen::Index>(j))) * qjj;
     }
+    qtf_block_[ii][static_cast<std::size_t>(m)] = std::move(block);
   }
   mean_.segment<6>(6 * i) = mean;
 }
@@ -186,50 +192,47 @@ void WaveLoads::update_heading(int i, double yaw_rad) {
 }
 
 void WaveLoads::evaluate(double t, Eigen::VectorXd& first, Eigen::VectorXd& second) const {
-  const std::size_t nb = set_bodies_.size(), n = comp_.size();
-  first = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(6 * nb));
+  const std::size_t nb = set_bodies_.size();
+  const Eigen::Index n = static_cast<Eigen::Index>(comp_.size());
+  first.resize(static_cast<Eigen::Index>(6 * nb));
   second = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(6 * nb));
-  std::vector<Complex> e(n);
-  for (std::size_t j = 0; j < n; ++j) e[j] = std::polar(1.0, comp_[j].omega_rad_s * t);
+  Eigen::VectorXcd e(n);
+  for (Eigen::Index j = 0; j < n; ++j) {
+    e(j) = std::polar(1.0, comp_[static_cast<std::size_t>(j)].omega_rad_s * t);
+  }
   for (std::size_t i = 0; i < nb; ++i) {
-    Eigen::Matrix<Complex, 6, 1> f1 = Eigen::Matrix<Complex, 6, 1>::Zero();
-    Eigen::Matrix<Complex, 6, 1> p = Eigen::Matrix<Complex, 6, 1>::Zero(), pt = p;
-    for (std::size_t j = 0; j < n; ++j) {
-      const Complex z = amp_[i][j] * e[j];
-      f1 += x_[i][j] * z;
-      if (drift_ == model::WaveDrift::newman) {
-        for (int m = 0; m < 6; ++m) {
-          const double d = d_[i][j](m);
-          const double s = std::sqrt(std::abs(d));
-          p(m) += (d < 0.0 ? -s : s) * z;
-          pt(m) += s * z;
-        }
-      }
-    }
-    first.segment<6>(static_cast<Eigen::Index>(6 * i)) = f1.real();
+    const Eigen::Index row = static_cast<Eigen::Index>(6 * i);
+    const Eigen::VectorXcd z = amp_[i].cwiseProduct(e);
+    first.segment<6>(row) = (x_[i].transpose() * z).real();
     switch (drift_) {
       case model::WaveDrift::none:
         break;
       case model::WaveDrift::mean:
-        second.segment<6>(static_cast<Eigen::Index>(6 * i)) =
-            mean_.segment<6>(static_cast<Eigen::Index>(6 * i));
+        second.segment<6>(row) = mean_.segment<6>(row);
         break;
-      case model::WaveDrift::newman:
-        for (int m = 0; m < 6; ++m) second(static_cast<Eigen::Index>(6 * i) + m) = (p(m) * std::conj(pt(m))).real();
+      case model::WaveDrift::newman: {
+        const Eigen::Matrix<std::complex<double>, 6, 1> p =
+            signed_sqrt_d_[i].transpose().cast<std::complex<double>>() * z;
+        const Eigen::Matrix<std::complex<double>, 6, 1> pt =
+            sqrt_d_[i].transpose().cast<std::complex<double>>() * z;
+        second.segment<6>(row) = p.cwiseProduct(pt.conjugate()).real();
         break;
-      case model::WaveDrift::full_qtf:
+      }
+      case model::WaveDrift::full_qtf: {
+        Eigen::VectorXcd y = Eigen::VectorXcd::Zero(qtf_grid_);
+        for (Eigen::Index j = 0; j < n; ++j) {
+          const auto& w = qtf_weights_[static_cast<std::size_t>(j)];
+          y(w.lo) += w.w_lo * z(j);
+          y(w.hi) += w.w_hi * z(j);
+        }
+        const Eigen::VectorXcd yc = y.conjugate();
         for (int m = 0; m < 6; ++m) {
-          const auto& c = qtf_c_[i][static_cast<std::size_t>(m)];
-          const auto& lambda = qtf_lambda_[i][static_cast<std::size_t>(m)];
-          double f = 0.0;
-          for (Eigen::Index r = 0; r < c.cols(); ++r) {
-            Complex s = 0.0;
-            for (std::size_t j = 0; j < n; ++j) s += c(static_cast<Eigen::Index>(j), r) * e[j];
-            f += lambda(r) * std::norm(s);
-          }
-          second(static_cast<Eigen::Index>(6 * i) + m) = f;
+          const auto& block = qtf_block_[i][static_cast<std::size_t>(m)];
+          if (block.size() == 0) continue;
+          second(row + m) = (y.transpose() * (block * yc)).real()(0, 0);
         }
         break;
+      }
     }
   }
 }

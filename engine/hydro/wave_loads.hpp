@@ -10,9 +10,10 @@
 //   Newman        F2(t) = Re[ P conj(Pt) ],  P = sum_j sgn(D_j) sqrt|D_j| z_j, Pt = sum_j sqrt|D_j| z_j
 //                 (Q_jk ~ sgn(D_j) sqrt|D_j D_k|; exactly |P|^2 when all D_j share a sign)
 //   full QTF      F2(t) = Re sum_j sum_k z_j conj(z_k) Q(w_j, w_k)  (WAMIT .12d, whole square)
-//                        = sum_r lambda_r |sum_j U_jr z_j|^2  with Q = U diag(lambda) U^H,
-//                 eigenvalues kept until the dropped ones sum to 1e-6 of sum |lambda| (the
-//                 precomputation that makes the double sum cost a few single sums).
+//                 Q is bilinear between the QTF's own frequencies w_a: Q(w_j, w_k) =
+//                 sum_ab W_ja W_kb Q_ab, so F2 = Re y^T Q_g conj(y) with y_a = sum_j W_ja z_j:
+//                 an exact rewriting that costs one G x G product per mode and step (G: the
+//                 QTF frequencies the record touches), instead of the n x n double sum.
 // The time average of F2 is Fm in every model. beta_rel = beta - yaw; the first-order
 // transfer functions and the mean drift are re-interpolated when the yaw has moved more than
 // kHeadingRefreshDeg since they were last taken; the full QTF stays at the initial relative
@@ -52,8 +53,8 @@ class WaveLoads {
   void evaluate(double t_s, Eigen::VectorXd& first, Eigen::VectorXd& second) const;
   /// The time-averaged load (mean drift), stacked 6 per body: what the statics sees.
   const Eigen::VectorXd& mean() const { return mean_; }
-  /// Retained rank of the full QTF per body and mode (0 when not used): for the benchmark.
-  const std::vector<int>& qtf_rank() const { return qtf_rank_; }
+  /// QTF frequencies the record touches, G (0 when the full QTF is not used): for the benchmark.
+  int qtf_grid_size() const { return qtf_grid_; }
 
  private:
   void interpolate_body(int i, double beta_rel_deg);
@@ -66,14 +67,22 @@ class WaveLoads {
   model::WaveDrift drift_;
   core::SourceLocation where_;
   std::vector<double> yaw_cached_deg_;
-  // Per body i and component j.
-  std::vector<std::vector<std::complex<double>>> amp_;        ///< A_ij
-  std::vector<std::vector<Eigen::Matrix<std::complex<double>, 6, 1>>> x_;  ///< X_ij
-  std::vector<std::vector<Eigen::Matrix<double, 6, 1>>> d_;   ///< D_ij (mean drift)
-  // Full QTF, per body i and mode m: kept eigenvalues and the vectors U_jr A_ij.
-  std::vector<std::vector<Eigen::VectorXd>> qtf_lambda_;
-  std::vector<std::vector<Eigen::MatrixXcd>> qtf_c_;
-  std::vector<int> qtf_rank_;
+  // Per body i, as matrices over the components j so that each load is one matrix-vector
+  // product per step.
+  std::vector<Eigen::VectorXcd> amp_;   ///< A_ij (n)
+  std::vector<Eigen::MatrixXcd> x_;     ///< X_ij (n x 6)
+  std::vector<Eigen::MatrixXd> d_;      ///< D_ij mean drift (n x 6)
+  std::vector<Eigen::MatrixXd> sqrt_d_, signed_sqrt_d_;  ///< sqrt|D_ij|, sgn(D_ij) sqrt|D_ij|
+  // Full QTF: each component's two interpolation weights on the compacted QTF grid, and per
+  // body and mode the G x G block of the QTF there (empty for a mode that is zero).
+  struct GridWeight {
+    int lo = 0, hi = 0;
+    double w_lo = 0.0, w_hi = 0.0;
+  };
+  std::vector<GridWeight> qtf_weights_;
+  std::vector<std::size_t> qtf_used_;  ///< compact grid index -> QTF frequency index
+  int qtf_grid_ = 0;
+  std::vector<std::vector<Eigen::MatrixXcd>> qtf_block_;
   Eigen::VectorXd mean_;
 };
 

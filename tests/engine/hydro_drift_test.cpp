@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "engine/environment/wave_components.hpp"
+#include "engine/hydro/hydro_interpolation.hpp"
 #include "engine/hydro/wave_loads.hpp"
 
 namespace fh = floatsweep::engine::hydro;
@@ -92,8 +93,9 @@ TEST(WaveDrift, NewmanEqualsFullQtfWhenTheQtfIsConstant) {
     full.evaluate(t, f1, ff);
     for (int m = 0; m < 6; ++m) EXPECT_NEAR(fn(m), ff(m), 1e-9 * std::abs(ff(m)) + 1e-6);
   }
-  // A constant QTF is rank one: the eigen-decomposition keeps a single term.
-  EXPECT_EQ(full.qtf_rank()[0], 1);
+  // The record (0.3 to 1.6 rad/s) touches at most the 14 QTF frequencies 0.3, 0.4 ... 1.6 of
+  // the 25 on the 0.1 grid: the per-step cost scales with these, not with the 40 components.
+  EXPECT_LE(full.qtf_grid_size(), 14);
 }
 
 TEST(WaveDrift, TimeAverageEqualsTheMeanDrift) {
@@ -113,6 +115,29 @@ TEST(WaveDrift, TimeAverageEqualsTheMeanDrift) {
       EXPECT_NEAR(sum(m) / count / mean, 1.0, 0.01) << "model " << static_cast<int>(model);
       EXPECT_NEAR(loads.mean()(m) / mean, 1.0, 1e-9);
     }
+  }
+}
+
+TEST(WaveDrift, FullQtfEqualsTheDirectDoubleSum) {
+  // Reference: Re sum_j sum_k A_j conj(A_k) Q(w_j, w_k) e^{i (w_j - w_k) t}, term by term, with
+  // Q interpolated by the data set's own routine: the engine's grid rewriting must agree.
+  const auto db = synthetic(false);
+  const auto comps = record();
+  const fh::WaveLoads full(db, {0}, {Eigen::Vector2d::Zero()}, comps, 0.0,
+                           fm::WaveDrift::full_qtf, {});
+  Eigen::VectorXd f1, f2;
+  for (double t : {0.0, 13.7, 250.0, 1234.5}) {
+    full.evaluate(t, f1, f2);
+    Eigen::VectorXd ref = Eigen::VectorXd::Zero(6);
+    for (const auto& a : comps) {
+      for (const auto& b : comps) {
+        const auto q = fh::interpolate_qtf(*db.difference_qtf, 0.0, a.omega_rad_s, b.omega_rad_s);
+        const std::complex<double> za = std::polar(a.amplitude_m, a.omega_rad_s * t + a.phase_rad);
+        const std::complex<double> zb = std::polar(b.amplitude_m, b.omega_rad_s * t + b.phase_rad);
+        for (int m = 0; m < 6; ++m) ref(m) += (za * std::conj(zb) * q.q(m)).real();
+      }
+    }
+    for (int m = 0; m < 6; ++m) EXPECT_NEAR(f2(m), ref(m), 1e-9 * ref.cwiseAbs().maxCoeff());
   }
 }
 
