@@ -146,4 +146,65 @@ TEST(RegularWaves, Oc3SparMatchesFrequencyDomain) {
   }
 }
 
+std::string rm3_case(double period, double dt, const char* interaction) {
+  char buf[2000];
+  std::snprintf(buf, sizeof buf, R"(floatsweep: 1
+name: rm3-regular
+environment:
+  water_depth: 1000
+  water_density: 1000
+  gravity: 9.81
+  waves: {spectrum: regular, height: 1.0, period: %g, heading: 0}
+hydro:
+  - {name: rm3, wamit: %s/wecsim_rm3_two_body/rm3, memory: 120}
+bodies:
+  - name: float
+    hydro: {set: rm3, body: 1}
+    mass: 727010
+    radii_of_gyration: [5.4, 5.4, 7.1]
+    position: [0, 0, -0.72, 0, 0, 0]
+    hydrostatics: wamit
+    fixed_dofs: [surge, sway, roll, pitch, yaw]
+    damping: {linear: [0, 0, 1.0e5, 0, 0, 0]}
+  - name: spar
+    hydro: {set: rm3, body: 2}
+    mass: 878300
+    radii_of_gyration: [10.4, 10.4, 5.7]
+    position: [0, 0, -21.29, 0, 0, 0]
+    hydrostatics: wamit
+    fixed_dofs: [surge, sway, roll, pitch, yaw]
+    damping: {linear: [0, 0, 3.0e5, 0, 0, 0]}
+analysis: {type: dynamic, duration: 400, time_step: %g, ramp: 60, output_interval: %g,
+           interaction: %s}
+)",
+                period, kData.c_str(), dt, dt, interaction);
+  return buf;
+}
+
+TEST(RegularWaves, Rm3TwoBodiesCombinedMatchFrequencyDomain) {
+  if (!have(kData + "/wecsim_rm3_two_body/rm3")) GTEST_SKIP() << "shared data not found at " << kData;
+  // One WAMIT run with both bodies: the 12 x 12 added mass and damping and the 12 excitations
+  // couple the float's and the spar's heave. The reference keeps the full 12 x 12 matrices.
+  for (double period : {4.0, 6.0, 8.0, 10.0, 12.0}) {
+    const Outcome o = compare(rm3_case(period, period / 100.0, "combined"), period, 1.0);
+    for (int k : {2, 8}) {  // float heave, spar heave
+      const std::complex<double> td = o.time_domain(k), fd = o.frequency_domain(k);
+      std::printf("RM3 T %5.1f s dof %d: time domain %.5g at %.4f rad, frequency domain %.5g at %.4f\n",
+                  period, k, std::abs(td), std::arg(td), std::abs(fd), std::arg(fd));
+      EXPECT_LT(std::abs(td - fd), 0.02 * std::abs(fd)) << "period " << period << " dof " << k;
+    }
+  }
+}
+
+TEST(RegularWaves, Rm3InteractionNoneDropsTheCoupling) {
+  if (!have(kData + "/wecsim_rm3_two_body/rm3")) GTEST_SKIP() << "shared data not found at " << kData;
+  // With `none` only each body's own blocks act: the spar's heave changes measurably at 8 s,
+  // so the coupling blocks really are what `combined` adds.
+  const Outcome combined = compare(rm3_case(8.0, 0.08, "combined"), 8.0, 1.0);
+  const Outcome none = compare(rm3_case(8.0, 0.08, "none"), 8.0, 1.0);
+  const double c = std::abs(combined.time_domain(8)), n = std::abs(none.time_domain(8));
+  std::printf("RM3 spar heave at 8 s: combined %.5g m, none %.5g m\n", c, n);
+  EXPECT_GT(std::abs(c - n), 0.05 * c);
+}
+
 }  // namespace
