@@ -117,6 +117,7 @@ model::HullLoad read_hull_load(const YamlNode& node, bool wind, const std::strin
     const YamlNode table = node.at("table", "CSV: angle_deg, cx, cy, cmz");
     const CsvTable t = read_coefficient_table(table, base_dir);
     h.table_path = t.path;
+    for (const auto& r : t.rows) h.table.push_back({r[0], r[1], r[2], r[3]});
     if (wind) {
       h.frontal_area_m2 = node.required_positive("frontal_area", "m^2");
       h.lateral_area_m2 = node.required_positive("lateral_area", "m^2");
