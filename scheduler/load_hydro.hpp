@@ -10,7 +10,8 @@ namespace floatsweep::scheduler {
 /// density and gravity. Throws core::FileError / core::InputError naming the WAMIT file.
 engine::system::HydroLibrary load_hydro(const model::Case& c);
 
-/// build_system with the case's data sets loaded.
+/// build_system with the case's data sets loaded, refusing what the product does not offer
+/// yet although the engine assembles it (line dynamics).
 engine::system::System build_case_system(const model::Case& c);
 
 }  // namespace floatsweep::scheduler

@@ -3,7 +3,11 @@
 namespace floatsweep::engine::analysis {
 
 Recorder::Recorder(const system::System& sys)
-    : sys_(sys), motion_(sys.bodies().size()), tension_(sys.springs().size()) {}
+    : sys_(sys),
+      motion_(sys.bodies().size()),
+      tension_(sys.springs().size()),
+      line_a_(sys.lines().size()),
+      line_b_(sys.lines().size()) {}
 
 void Recorder::record(double t_s, const core::VecX& q, const core::VecX& v) {
   time_s_.push_back(t_s);
@@ -13,6 +17,10 @@ void Recorder::record(double t_s, const core::VecX& q, const core::VecX& v) {
   }
   for (std::size_t s = 0; s < sys_.springs().size(); ++s) {
     tension_[s].push_back(sys_.springs()[s]->tension(q, v));
+  }
+  for (std::size_t l = 0; l < sys_.lines().size(); ++l) {
+    line_a_[l].push_back(sys_.lines()[l]->tension_a(q));
+    line_b_[l].push_back(sys_.lines()[l]->tension_b(q));
   }
 }
 
@@ -25,6 +33,16 @@ std::vector<core::Dataset> Recorder::datasets() const {
     d.column_units = {"m", "m", "m", "rad", "rad", "rad"};
     d.values = motion_[b];
     out.push_back(std::move(d));
+  }
+  for (std::size_t l = 0; l < sys_.lines().size(); ++l) {
+    for (const bool a : {true, false}) {
+      core::Dataset d;
+      d.path = "lines/" + sys_.lines()[l]->name() + (a ? "/tension_a" : "/tension_b");
+      d.column_names = {"tension"};
+      d.column_units = {"N"};
+      d.values = a ? line_a_[l] : line_b_[l];
+      out.push_back(std::move(d));
+    }
   }
   for (std::size_t s = 0; s < sys_.springs().size(); ++s) {
     core::Dataset d;

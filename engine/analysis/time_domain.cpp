@@ -19,6 +19,11 @@ TimeDomainResult run_time_domain(system::System& sys, const model::Analysis& ana
   opts.tolerance = analysis.newton_tolerance;
   opts.max_iterations = analysis.newton_max_iterations;
   opts.ramp_s = analysis.ramp_s;
+  if (analysis.interaction == model::Interaction::iteration) {
+    // Exchanging the coupling forces converges linearly, not quadratically: allow for it.
+    opts.partitioned = true;
+    opts.max_iterations = 4 * analysis.newton_max_iterations;
+  }
   time::GeneralizedAlpha stepper(sys, opts);
 
   time::Kinematics s;

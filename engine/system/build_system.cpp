@@ -3,6 +3,8 @@
 #include <stdexcept>
 
 #include "engine/bodies/added_mass_coupling.hpp"
+#include "engine/bodies/kinematics.hpp"
+#include "engine/hydro/hull_loads.hpp"
 #include "engine/hydro/hydro_component.hpp"
 #include "engine/system/system.hpp"
 
@@ -26,32 +28,13 @@ void check_supported(const model::Case& c) {
     unsupported(c, {}, "environment.waves",
                 "waves on bodies without a hydro data set (nothing for them to act on)");
   }
-  if (env.wind.spectrum != model::WindSpectrum::none) {
-    unsupported(c, {}, "environment.wind", "wind loads (they arrive with the hydrodynamics)");
-  }
-  if (!env.current.profile.empty()) {
-    unsupported(c, {}, "environment.current", "current loads (they arrive with the hydrodynamics)");
-  }
-  if (!c.lines.empty()) {
-    unsupported(c, c.lines.front().where, "lines", "mooring lines (the line model is not in yet)");
-  }
-  if (c.analysis.interaction == model::Interaction::iteration) {
-    unsupported(c, c.analysis.where, "analysis.interaction",
-                "interaction: iteration (only none and combined so far)");
+  if (!c.lines.empty() && env.seabed.friction != 0.0) {
+    unsupported(c, {}, "environment.seabed.friction",
+                "sea-floor friction on lines (only friction: 0 so far)");
   }
   if (c.analysis.wave_drift != model::WaveDrift::none &&
       env.waves.spectrum == model::WaveSpectrum::none) {
     unsupported(c, c.analysis.where, "analysis.wave_drift", "wave drift without waves");
-  }
-  for (std::size_t i = 0; i < c.bodies.size(); ++i) {
-    const auto& b = c.bodies[i];
-    const std::string at = "bodies[" + b.name + "]";
-    if (b.wind.model != model::HullLoadModel::none) {
-      unsupported(c, b.where, at + ".wind", "hull wind loads");
-    }
-    if (b.current.model != model::HullLoadModel::none) {
-      unsupported(c, b.where, at + ".current", "hull current loads");
-    }
   }
 }
 
@@ -131,6 +114,63 @@ void add_hydro(const model::Case& c, const HydroLibrary& library,
   }
 }
 
+// One LineComponent per line, its unknowns from `offset` on; returns the next free offset.
+int add_line(const model::Case& c, const model::Line& line,
+             const std::map<std::string, int>& offset_of, int offset,
+             std::vector<std::string>& names, std::vector<bool>& fixed, core::VecX& q0,
+             std::vector<std::unique_ptr<Component>>& components,
+             std::vector<const lines::LineComponent*>& line_components) {
+  const auto& env = c.environment;
+  std::vector<lines::LineSegmentSpec> segments;
+  for (const auto& seg : line.segments) {
+    const auto type = std::find_if(c.line_types.begin(), c.line_types.end(),
+                                   [&](const auto& t) { return t.name == seg.type; });
+    if (type == c.line_types.end()) {
+      core::SourceLocation at = seg.where;
+      if (at.file.empty()) at.file = c.source_file;
+      throw core::InputError(at, "a line type of line_types", seg.type);
+    }
+    lines::LineSegmentSpec spec;
+    spec.rod = lines::rod_properties(*type, env.water_density_kg_m3, env.gravity_m_s2);
+    spec.length_m = seg.length_m;
+    spec.elements = seg.elements;
+    segments.push_back(spec);
+  }
+  lines::SeabedContact floor;
+  floor.depth_m = env.water_depth_m;
+  floor.stiffness_pa_per_m = env.seabed.stiffness_pa_per_m;
+  floor.damping_pa_s_per_m = env.seabed.damping_pa_s_per_m;
+  floor.friction = env.seabed.friction;
+  // the end's target and where it is at the bodies' initial positions
+  auto end = [&](const model::LineEnd& e, core::Vec3& start) {
+    lines::LineEndTarget t;
+    t.kind = e.kind;
+    t.point_m = e.point_m;
+    t.motion = e;
+    start = e.point_m;
+    if (e.kind == model::LineEndKind::body) {
+      t.body_offset = offset_of.at(e.body);
+      t.body_q0 = q0.segment<6>(*t.body_offset);
+      start = bodies::point_position(bodies::make_pose(t.body_q0), e.point_m);
+    }
+    return t;
+  };
+  core::Vec3 start_a, start_b;
+  lines::LineEndTarget a = end(line.end_a, start_a), b = end(line.end_b, start_b);
+  auto comp = std::make_unique<lines::LineComponent>(
+      line.name, std::move(segments), floor, std::move(a), std::move(b), offset, start_a, start_b);
+  const int n = comp->unknowns();
+  q0.conservativeResize(offset + n);
+  q0.segment(offset, n) = comp->initial_unknowns();
+  for (int k = 0; k < n; ++k) {
+    names.push_back("line " + line.name + " " + comp->unknown_name(k));
+    fixed.push_back(false);
+  }
+  line_components.push_back(comp.get());
+  components.push_back(std::move(comp));
+  return offset + n;
+}
+
 }  // namespace
 
 System build_system(const model::Case& c, const HydroLibrary& hydro) {
@@ -158,6 +198,16 @@ System build_system(const model::Case& c, const HydroLibrary& hydro) {
     sys.components_.push_back(std::move(body));
   }
   add_hydro(c, hydro, offset_of, body_components, sys.components_);
+  for (const auto& b : c.bodies) {
+    const bool wind = b.wind.model != model::HullLoadModel::none &&
+                      c.environment.wind.spectrum != model::WindSpectrum::none;
+    const bool current =
+        b.current.model != model::HullLoadModel::none && !c.environment.current.profile.empty();
+    if (wind || current) {
+      sys.components_.push_back(std::make_unique<hydro::HullLoadComponent>(
+          "hull loads " + b.name, offset_of.at(b.name), b, c.environment));
+    }
+  }
   for (const auto& m : c.added_mass_coupling) {
     sys.components_.push_back(std::make_unique<bodies::AddedMassCoupling>(
         "added mass " + m.body_a + "-" + m.body_b, offset_of.at(m.body_a), offset_of.at(m.body_b),
@@ -173,6 +223,11 @@ System build_system(const model::Case& c, const HydroLibrary& hydro) {
     auto spring = std::make_unique<connections::Spring>(conn, end(conn.a), end(conn.b));
     sys.springs_.push_back(spring.get());
     sys.components_.push_back(std::move(spring));
+  }
+  int offset = n;
+  for (const auto& line : c.lines) {
+    offset = add_line(c, line, offset_of, offset, sys.dof_names_, sys.fixed_, sys.q0_,
+                      sys.components_, sys.lines_);
   }
   return sys;
 }

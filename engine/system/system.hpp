@@ -1,6 +1,8 @@
 #pragma once
-// The assembled model: its unknowns (6 per body for now), which are fixed, and the
-// components that add forces to them. Built once from the Model by build_system().
+// The assembled model: its unknowns, which are fixed, and the components that add forces to
+// them. Built once from the Model by build_system(). Unknowns: 6 per body (bodies in case
+// order), then each line's 8 (N_E + 1) - 1 element unknowns (lines in case order, see
+// lines/line_component.hpp for their ordering and the scaling of the lambda unknowns).
 
 #include <map>
 #include <memory>
@@ -10,6 +12,7 @@
 #include "engine/bodies/body_component.hpp"
 #include "engine/connections/spring.hpp"
 #include "engine/hydro/hydro_database.hpp"
+#include "engine/lines/line_component.hpp"
 #include "engine/model/model.hpp"
 #include "engine/system/assembly.hpp"
 
@@ -26,7 +29,8 @@ class System {
   const std::string& dof_name(int i) const { return dof_names_[static_cast<std::size_t>(i)]; }
   /// true where the coordinate is held at its initial value.
   const std::vector<bool>& fixed() const { return fixed_; }
-  /// Initial coordinates (m, rad) as given in the case.
+  /// Initial coordinates: the bodies' positions as given in the case (m, rad), then every
+  /// line's catenary start between its end points at those positions.
   const core::VecX& initial_q() const { return q0_; }
 
   void assemble(const State& s, Assembly& out) const;
@@ -37,9 +41,10 @@ class System {
 
   const std::vector<const bodies::BodyComponent*>& bodies() const { return bodies_; }
   const std::vector<const connections::Spring*>& springs() const { return springs_; }
+  const std::vector<const lines::LineComponent*>& lines() const { return lines_; }
 
   /// Builds the system of a case; throws core::InputError for what the Model allows but the
-  /// engine cannot run yet (wind, current, lines ...), located at the key.
+  /// engine cannot run yet (wind, current ...), located at the key.
   friend System build_system(const model::Case& c, const HydroLibrary& hydro);
 
  private:
@@ -49,6 +54,7 @@ class System {
   std::vector<std::unique_ptr<Component>> components_;
   std::vector<const bodies::BodyComponent*> bodies_;
   std::vector<const connections::Spring*> springs_;
+  std::vector<const lines::LineComponent*> lines_;
 };
 
 /// `hydro` must hold every data set the case's bodies use (std::invalid_argument otherwise).

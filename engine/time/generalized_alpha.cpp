@@ -42,14 +42,29 @@ GeneralizedAlpha::GeneralizedAlpha(system::System& sys, StepperOptions options)
     : sys_(sys),
       options_(options),
       c_(AlphaCoefficients::from_rho_infinity(options.rho_infinity)),
-      assembly_(sys.size()) {}
+      assembly_(sys.size()) {
+  block_.assign(static_cast<std::size_t>(sys.size()), static_cast<int>(sys.bodies().size()));
+  for (std::size_t b = 0; b < sys.bodies().size(); ++b) {
+    for (int k = 0; k < 6; ++k) {
+      block_[static_cast<std::size_t>(sys.bodies()[b]->offset() + k)] = static_cast<int>(b);
+    }
+  }
+}
 
 core::VecX GeneralizedAlpha::initial_acceleration(const core::VecX& q, const core::VecX& v,
                                                   double t_s) {
   const core::VecX zero = core::VecX::Zero(sys_.size());
   assembly_.reset(true);
   sys_.assemble({q, v, zero, t_s, loads::ramp_factor(t_s, options_.ramp_s), false}, assembly_);
-  if (auto bad = solver_.factor(assembly_.M, sys_.fixed())) {
+  // Coordinates without inertia (a line's tension multipliers) are algebraic: their
+  // acceleration is immaterial and is started at zero.
+  std::vector<bool> held = sys_.fixed();
+  for (Eigen::Index i = 0; i < assembly_.M.rows(); ++i) {
+    if (assembly_.M.row(i).isZero(0.0) && assembly_.M.col(i).isZero(0.0)) {
+      held[static_cast<std::size_t>(i)] = true;
+    }
+  }
+  if (auto bad = solver_.factor(assembly_.M, held)) {
     throw core::NumericalError(t_s, sys_.dof_name(*bad), "no mass or inertia in this coordinate");
   }
   return solver_.solve(-assembly_.residual);

@@ -36,6 +36,11 @@ struct StepperOptions {
   double tolerance = 1e-8;
   int max_iterations = 25;
   double ramp_s = 0.0;
+  /// The dissertation's `iteration` method: each body is solved on its own (the Newton matrix
+  /// keeps only the blocks within a body, and within the non-body unknowns), the coupling
+  /// forces between bodies being exchanged through the residual until it converges. The
+  /// converged step is the same as the monolithic one; it takes more iterations.
+  bool partitioned = false;
 };
 
 /// Kinematic state of the whole system at one instant.
@@ -64,6 +69,7 @@ class GeneralizedAlpha {
   AlphaCoefficients c_;
   system::Assembly assembly_;
   solve::DenseSolver solver_;
+  std::vector<int> block_;  ///< partition of each coordinate (body index; bodies: N for the rest)
   long total_iterations_ = 0;
 };
 

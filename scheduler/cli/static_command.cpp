@@ -7,9 +7,9 @@
 #include "engine/system/system.hpp"
 #include "io/case_reader.hpp"
 #include "io/json_writer.hpp"
-#include "scheduler/load_hydro.hpp"
 #include "scheduler/cli/commands.hpp"
 #include "scheduler/cli/exit_codes.hpp"
+#include "scheduler/load_hydro.hpp"
 
 namespace floatsweep::scheduler::cli {
 namespace {
@@ -37,7 +37,19 @@ int static_command(const std::string& case_path, bool json) {
       for (int k = 0; k < 6; ++k) j.number(p(k));
       j.end_array().end_object();
     }
-    j.end_object().key("lines").begin_object().end_object();
+    j.end_object().key("lines").begin_object();
+    for (const auto* l : sys.lines()) {
+      const core::Vec3 f = l->force_b(result.q);
+      j.key(l->name()).begin_object();
+      j.key("tension_a").number(l->tension_a(result.q));
+      j.key("tension_b").number(l->tension_b(result.q));
+      j.key("force_b").begin_array();
+      for (int k = 0; k < 3; ++k) j.number(f(k));
+      j.end_array();
+      j.key("suspended_length").number(l->suspended_length(result.q));
+      j.end_object();
+    }
+    j.end_object();
     j.key("connections").begin_object();
     for (const auto* s : sys.springs()) {
       j.key(s->name()).begin_object().key("tension").number(s->tension(result.q, zero));
@@ -55,6 +67,11 @@ int static_command(const std::string& case_path, bool json) {
         "  body %-16s x %10.4f m  y %10.4f m  z %10.4f m  roll %8.4f  pitch %8.4f  "
         "yaw %9.4f deg\n",
         b->name().c_str(), p(0), p(1), p(2), p(3), p(4), p(5));
+  }
+  for (const auto* l : sys.lines()) {
+    std::printf("  line %-16s tension_a %14.6g N  tension_b %14.6g N  suspended %10.3f m\n",
+                l->name().c_str(), l->tension_a(result.q), l->tension_b(result.q),
+                l->suspended_length(result.q));
   }
   for (const auto* s : sys.springs()) {
     std::printf("  connection %-10s tension %14.6g N\n", s->name().c_str(),

@@ -1,0 +1,239 @@
+#include "engine/lines/line_component.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+#include "engine/bodies/kinematics.hpp"
+
+namespace floatsweep::engine::lines {
+namespace {
+
+bool is_lambda(int k) {
+  return k % 8 == 6 || k % 8 == 7;
+}
+
+// Offset (m) of a prescribed end from its rest point at t, before ramping: harmonic
+// a cos(2 pi t / T + phase), or the time series interpolated linearly (held at its ends).
+core::Vec3 prescribed_offset(const model::LineEnd& m, double t_s) {
+  if (m.prescribed_harmonic) {
+    if (!(m.period_s > 0)) return core::Vec3::Zero();
+    return m.amplitude_m * std::cos(2 * std::numbers::pi * t_s / m.period_s + m.phase_rad);
+  }
+  if (m.time_s.empty()) return core::Vec3::Zero();
+  if (t_s <= m.time_s.front()) return m.offsets_m.front();
+  if (t_s >= m.time_s.back()) return m.offsets_m.back();
+  const auto hi = std::upper_bound(m.time_s.begin(), m.time_s.end(), t_s);
+  const auto i = static_cast<std::size_t>(hi - m.time_s.begin());
+  const double w = (t_s - m.time_s[i - 1]) / (m.time_s[i] - m.time_s[i - 1]);
+  return (1 - w) * m.offsets_m[i - 1] + w * m.offsets_m[i];
+}
+
+}  // namespace
+
+LineComponent::LineComponent(std::string name, std::vector<LineSegmentSpec> segments,
+                             SeabedContact seabed, LineEndTarget end_a, LineEndTarget end_b,
+                             int offset, const core::Vec3& start_a_m, const core::Vec3& start_b_m)
+    : name_(std::move(name)),
+      segments_(std::move(segments)),
+      seabed_(seabed),
+      end_a_(std::move(end_a)),
+      end_b_(std::move(end_b)),
+      offset_(offset) {
+  for (std::size_t k = 0; k < segments_.size(); ++k) {
+    const auto& seg = segments_[k];
+    for (int e = 0; e < seg.elements; ++e) {
+      length_.push_back(seg.length_m / seg.elements);
+      segment_.push_back(static_cast<int>(k));
+    }
+    total_length_ += seg.length_m;
+  }
+  LineStaticsProblem p;
+  p.name = name_;
+  p.segments = segments_;
+  p.end_a_m = start_a_m;
+  p.end_b_m = start_b_m;
+  p.seabed = seabed_;
+  // catenary_start validates the segments (throws for an empty line)
+  const core::VecX u0 = catenary_start(p, 1.0, &t_ref_);
+  n_ = static_cast<int>(u0.size());
+  mean_element_ = total_length_ / elements();
+  double weight = 0;
+  for (const auto& s : segments_) weight += std::abs(s.rod.wet_weight_n_m) * s.length_m;
+  t_ref_ = std::max({t_ref_, 0.1 * weight, 1.0});  // as line_statics: a slack line still scales
+  k_a_ = kEndStiffnessFactor * segments_.front().rod.ea_n / length_.front();
+  k_b_ = kEndStiffnessFactor * segments_.back().rod.ea_n / length_.back();
+  ref_a_ = start_a_m;
+  ref_b_ = start_b_m;
+  x0_ = u0;
+  for (int k = 0; k < n_; ++k)
+    if (is_lambda(k)) x0_(k) /= t_ref_;
+  for (int i = 0; i < 3; ++i) {
+    x0_(2 * i) -= ref_a_(i);
+    x0_(8 * elements() + 2 * i) -= ref_b_(i);
+  }
+}
+
+std::string LineComponent::unknown_name(int k) const {
+  static const char* kNode[] = {"x", "x'", "y", "y'", "z", "z'", "lambda"};
+  if (k % 8 == 7) return "element " + std::to_string(k / 8) + " lambda_mid";
+  return "node " + std::to_string(k / 8) + " " + kNode[k % 8];
+}
+
+core::VecX LineComponent::internal_rate(const core::VecX& x) const {
+  core::VecX u = x.segment(offset_, n_);
+  for (int k = 0; k < n_; ++k)
+    if (is_lambda(k)) u(k) *= t_ref_;
+  return u;
+}
+
+core::VecX LineComponent::internal(const core::VecX& x) const {
+  core::VecX u = internal_rate(x);
+  for (int i = 0; i < 3; ++i) {
+    u(2 * i) += ref_a_(i);
+    u(8 * elements() + 2 * i) += ref_b_(i);
+  }
+  return u;
+}
+
+LineComponent::Target LineComponent::target(const LineEndTarget& e, const core::Vec3& r_ref,
+                                            const core::VecX& q, double t_s, double ramp,
+                                            bool statics) const {
+  Target t;
+  t.g.setZero();
+  t.r = e.point_m - r_ref;  // exactly zero for fixed and prescribed ends
+  switch (e.kind) {
+    case model::LineEndKind::anchor:
+      break;
+    case model::LineEndKind::prescribed:
+      // the rest point is the static position; the motion is ramped in like the loads
+      if (!statics) t.r += ramp * prescribed_offset(e.motion, t_s);
+      break;
+    case model::LineEndKind::body: {
+      const bodies::Pose pose = bodies::make_pose(q.segment<6>(*e.body_offset));
+      // the body's displacement first, so that a body at rest gives exactly zero
+      t.r = (q.segment<3>(*e.body_offset) - e.body_q0.head<3>()) +
+            (bodies::point_position(pose, e.point_m) - q.segment<3>(*e.body_offset)) -
+            (r_ref - e.body_q0.head<3>());
+      t.g = bodies::point_jacobian(pose, e.point_m);
+      t.on_body = true;
+      break;
+    }
+  }
+  return t;
+}
+
+void LineComponent::assemble_end(const LineEndTarget& e, const core::Vec3& r_ref, int node,
+                                 double k, const system::State& s, system::Assembly& out) const {
+  const Target t = target(e, r_ref, s.q, s.t_s, s.ramp, s.statics);
+  const int row = offset_ + 8 * node;                        // x at row, y at row + 2, z at row + 4
+  const core::Vec3 r(s.q(row), s.q(row + 2), s.q(row + 4));  // relative to r_ref
+  // f: the spring's pull on the attachment; the node gets -f, hence the residual +f
+  const core::Vec3 f = k * (r - t.r);
+  for (int i = 0; i < 3; ++i) {
+    out.residual(row + 2 * i) += f(i);
+    out.scale(row + 2 * i) += std::abs(f(i));
+  }
+  if (t.on_body) out.add_residual(*e.body_offset, -t.g.transpose() * f);
+  if (!out.with_tangent()) return;
+  for (int i = 0; i < 3; ++i) out.K(row + 2 * i, row + 2 * i) += k;
+  if (!t.on_body) return;
+  const int b = *e.body_offset;
+  for (int i = 0; i < 3; ++i) {
+    out.K.block<1, 6>(row + 2 * i, b) -= k * t.g.row(i);
+    out.K.block<6, 1>(b, row + 2 * i) -= k * t.g.row(i).transpose();
+  }
+  const bodies::Pose pose = bodies::make_pose(s.q.segment<6>(b));
+  out.K.block<6, 6>(b, b) += k * t.g.transpose() * t.g - bodies::point_hessian(pose, e.point_m, f);
+}
+
+void LineComponent::assemble(const system::State& s, system::Assembly& out) const {
+  const core::VecX u = internal(s.q);
+  const core::VecX ud = s.statics ? core::VecX::Zero(n_) : internal_rate(s.v);
+  const core::VecX udd = s.statics ? core::VecX::Zero(n_) : internal_rate(s.a);
+  // system row/column factor of local unknown k: T_ref for lambda, 1 otherwise
+  auto factor = [&](int k) { return is_lambda(k) ? t_ref_ : 1.0; };
+  for (int e = 0; e < elements(); ++e) {
+    ElementState st;
+    st.u = u.segment<kElementDofs>(8 * e);
+    st.u_dot = ud.segment<kElementDofs>(8 * e);
+    st.u_ddot = udd.segment<kElementDofs>(8 * e);
+    const ElementOutput el = rod_element(length_[static_cast<std::size_t>(e)],
+                                         segments_[static_cast<std::size_t>(segment_[e])].rod,
+                                         seabed_, st, nullptr, !s.statics);
+    const int base = offset_ + 8 * e;
+    ElementVector r = el.residual_static;
+    if (!s.statics) r += el.residual_dynamic;
+    for (int i = 0; i < kElementDofs; ++i) r(i) *= factor(8 * e + i);
+    out.add_residual(base, r);
+    if (!out.with_tangent()) continue;
+    for (int j = 0; j < kElementDofs; ++j) {
+      for (int i = 0; i < kElementDofs; ++i) {
+        const double f = factor(8 * e + i) * factor(8 * e + j);
+        out.K(base + i, base + j) += f * el.stiffness_static(i, j);
+        if (s.statics) continue;
+        out.K(base + i, base + j) += f * el.stiffness_dynamic(i, j);
+        out.C(base + i, base + j) += f * el.damping(i, j);
+        out.M(base + i, base + j) += f * el.mass(i, j);
+      }
+    }
+  }
+  // Yardsticks for convergence: element contributions cancel in the tangent rows of a
+  // straight line and the constraint rows are near zero everywhere, so |contributions| alone
+  // would make the relative residual ~1; measure force rows by T_ref, moment-like (tangent)
+  // and constraint rows by T_ref L_e (the constraint row then reads as a strain).
+  for (int k = 0; k < n_; ++k) {
+    const bool position = !is_lambda(k) && k % 2 == 0;
+    out.scale(offset_ + k) += position ? t_ref_ : t_ref_ * mean_element_;
+  }
+  assemble_end(end_a_, ref_a_, 0, k_a_, s, out);
+  assemble_end(end_b_, ref_b_, elements(), k_b_, s, out);
+}
+
+double LineComponent::tension_a(const core::VecX& q) const {
+  const core::VecX u = internal(q);
+  return u(6) * core::Vec3(u(1), u(3), u(5)).norm();
+}
+
+double LineComponent::tension_b(const core::VecX& q) const {
+  const core::VecX u = internal(q);
+  const int b = 8 * elements();
+  return u(n_ - 1) * core::Vec3(u(b + 1), u(b + 3), u(b + 5)).norm();
+}
+
+core::Vec3 LineComponent::force_b(const core::VecX& q, double t_s, double ramp,
+                                  bool statics) const {
+  const int b = offset_ + 8 * elements();
+  const Target t = target(end_b_, ref_b_, q, t_s, ramp, statics);
+  return k_b_ * (core::Vec3(q(b), q(b + 2), q(b + 4)) - t.r);
+}
+
+double LineComponent::suspended_length(const core::VecX& q) const {
+  if (!seabed_.enabled || !(seabed_.stiffness_pa_per_m > 0)) return total_length_;
+  const core::VecX u = internal(q);
+  double s_node = 0, grounded = 0;
+  for (int e = 0; e < elements(); ++e) {
+    const double len = length_[static_cast<std::size_t>(e)];
+    const ElementVector ue = u.segment<kElementDofs>(8 * e);
+    const double kd = seabed_.stiffness_pa_per_m *
+                      segments_[static_cast<std::size_t>(segment_[e])].rod.diameter_m;
+    for (const auto& [x0, x1] : contact_intervals(len, ue, seabed_.depth_m)) {
+      double part = (x1 - x0) * len;
+      // a crossing of the plane inside the line is a touchdown: the foundation's transition
+      // length sqrt(T / (k d)) lies beyond the rigid-floor touchdown (line_statics.hpp)
+      for (const double xi : {x0, x1}) {
+        const double s = s_node + xi * len;
+        const bool interior_crossing = (xi > 0 && xi < 1) && s > 0 && s < total_length_;
+        if (!interior_crossing) continue;
+        const double t = element_lambda(ue, xi) * element_tangent(len, ue, xi).norm();
+        part -= std::sqrt(std::max(t, 0.0) / kd);
+      }
+      grounded += std::max(0.0, part);
+    }
+    s_node += len;
+  }
+  return total_length_ - grounded;
+}
+
+}  // namespace floatsweep::engine::lines

@@ -1,0 +1,107 @@
+#pragma once
+// A finite-element mooring line (rod_element.hpp) as a component of the coupled Newton system
+// (docs/line-model.md section 6).
+//
+// Unknowns: the line's 8 (N_E + 1) - 1 element unknowns, in the element's node ordering,
+// from `offset` on (after the bodies' coordinates). Positions (m) and tangents (-) enter the
+// system as they are; every lambda enters SCALED, as x = lambda / T_ref (T_ref the reference
+// tension of the line, N), and the constraint rows are multiplied by T_ref (N m). Without
+// that the lambda columns (N) and constraint rows (m) sit 1e6 .. 1e12 from the rest and the
+// dense solver's diagonal equilibration sees a near-singular saddle block.
+//
+// The END node positions enter as offsets from their target point at the initial state,
+// r_ref: the penalty force k (r - r_t) then loses no digits to the absolute coordinates
+// (k eps |r| = 0.02 N for an anchor 854 m out, above the 1e-10 relative tolerance).
+//
+// Ends: each end node position is tied to its target point r_t by a stiff penalty spring,
+// residual k (r_node - r_t) on the node; k = kEndStiffnessFactor EA / L_e of the end element
+// (1e3, 8.5e9 N/m for OC3, FEAMooring's 1e10: a taut 20-element line's end tension moves by
+// ~ F EA / (L k) = F / (1e3 N_E) relative, a catenary's far less, and the end node sits
+// F / k ~ 1e-4 m off its point). Targets: an anchor's point; a prescribed
+// end's rest point plus ramp * motion(t) in dynamics (the rest point in statics); a body
+// point r_p = x_b + R p, whose spring force k (r_node - r_p) acts on the body (exact tangents
+// through bodies::point_jacobian / point_hessian).
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "engine/lines/line_statics.hpp"
+#include "engine/model/model.hpp"
+#include "engine/system/assembly.hpp"
+
+namespace floatsweep::engine::lines {
+
+/// Penalty stiffness of an end, relative to EA / L_e of the end element (-).
+inline constexpr double kEndStiffnessFactor = 1e3;
+
+/// Where one end of a line is held.
+struct LineEndTarget {
+  model::LineEndKind kind = model::LineEndKind::anchor;
+  core::Vec3 point_m = core::Vec3::Zero();  ///< anchor/prescribed: global; body: body axes
+  std::optional<int> body_offset;           ///< the body's first coordinate (body ends)
+  core::Vec6 body_q0 = core::Vec6::Zero();  ///< the body's initial coordinates (m, rad)
+  model::LineEnd motion;                    ///< prescribed motion (harmonic or time series)
+};
+
+class LineComponent : public system::Component {
+ public:
+  /// offset: the line's first unknown in the system. start_a_m / start_b_m: the end points at
+  /// the initial state (global, m), for the catenary start and T_ref. Throws
+  /// std::invalid_argument on bad input, core::NumericalError for a line too short.
+  LineComponent(std::string name, std::vector<LineSegmentSpec> segments, SeabedContact seabed,
+                LineEndTarget end_a, LineEndTarget end_b, int offset, const core::Vec3& start_a_m,
+                const core::Vec3& start_b_m);
+
+  const std::string& name() const override { return name_; }
+  void assemble(const system::State& s, system::Assembly& out) const override;
+
+  int offset() const { return offset_; }
+  int unknowns() const { return n_; }
+  int elements() const { return static_cast<int>(length_.size()); }
+  double reference_tension_n() const { return t_ref_; }
+  /// The line's unknowns at the catenary start, in the system's (scaled) variables.
+  const core::VecX& initial_unknowns() const { return x0_; }
+  /// "node 3 z'", "element 2 lambda_mid": what coordinate k (0-based, of the line) is.
+  std::string unknown_name(int k) const;
+
+  /// True tension lambda |r'| at end a / end b in the state q (N).
+  double tension_a(const core::VecX& q) const;
+  double tension_b(const core::VecX& q) const;
+  /// The force the line applies on whatever end b is attached to (its end spring), global, N.
+  core::Vec3 force_b(const core::VecX& q, double t_s = 0.0, double ramp = 1.0,
+                     bool statics = true) const;
+  /// Total unstretched length minus the length resting on the floor (rigid-floor equivalent,
+  /// as line_statics: each touchdown moved back by sqrt(T / (k d))), m.
+  double suspended_length(const core::VecX& q) const;
+
+ private:
+  struct Target {
+    core::Vec3 r;   ///< position relative to the end's r_ref, m
+    core::Mat36 g;  ///< d r / d q_body (bodies only)
+    bool on_body = false;
+  };
+  Target target(const LineEndTarget& e, const core::Vec3& r_ref, const core::VecX& q, double t_s,
+                double ramp, bool statics) const;
+  /// The internal unknowns (lambda in N) of the line in the system state vector x.
+  core::VecX internal(const core::VecX& x) const;
+  /// The same for rates (no end offsets).
+  core::VecX internal_rate(const core::VecX& x) const;
+  void assemble_end(const LineEndTarget& e, const core::Vec3& r_ref, int node, double k,
+                    const system::State& s, system::Assembly& out) const;
+
+  std::string name_;
+  std::vector<LineSegmentSpec> segments_;
+  SeabedContact seabed_;
+  LineEndTarget end_a_, end_b_;
+  int offset_ = 0, n_ = 0;
+  std::vector<double> length_;  ///< per element, m
+  std::vector<int> segment_;    ///< per element
+  double mean_element_ = 0.0, total_length_ = 0.0;
+  double t_ref_ = 1.0;
+  double k_a_ = 0.0, k_b_ = 0.0;  ///< end penalty stiffnesses, N/m
+  core::Vec3 ref_a_, ref_b_;      ///< r_ref of the ends (global, m)
+  core::VecX x0_;
+};
+
+}  // namespace floatsweep::engine::lines

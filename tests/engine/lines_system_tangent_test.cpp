@@ -1,0 +1,130 @@
+// The Newton tangents of a system with a line attached to a body, against central finite
+// differences of the assembled residual: K = dR/dq (at rest: the velocity-dependent
+// stiffness terms are left out on purpose, as in tangent_test.cpp), C = dR/dv, M = dR/da.
+// Line columns are checked against their own norm, so the stiff end springs do not hide the
+// line's own terms; the end nodes are perturbed by 1e-5 m only, since 5 cm would stretch the
+// end springs to 2.5e8 N and bury the differences in round-off.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "engine/bodies/kinematics.hpp"
+#include "engine/system/system.hpp"
+#include "tests/engine/case_text.hpp"
+
+namespace fs = floatsweep;
+
+namespace {
+
+const char* kLineOnBody = R"(floatsweep: 1
+name: line-tangent
+environment: {water_depth: 200}
+bodies:
+  - name: buoy
+    mass: 2.0e6
+    cog: [1.5, -0.5, -2.0]
+    radii_of_gyration: [8, 20, 21]
+    position: [1, 2, -0.5, 0.05, -0.03, 0.4]
+    stiffness: [1.0e5, 1.0e5, 2.0e6, 3.0e8, 4.0e8, 1.0e7]
+line_types:
+  - {name: chain, diameter: 0.09, mass_per_length: 77.7, weight_in_water: 698.1, ea: 3.84e8,
+     cd_normal: 1.6, cd_tangential: 0.1, ca_normal: 1.0, ca_tangential: 0.2}
+lines:
+  - name: l1
+    end_a: {anchor: [250, 40, -150]}
+    end_b: {body: buoy, point: [10, 3, -20]}
+    segments: [{type: chain, length: 300, elements: 4}]
+analysis: {type: dynamic, duration: 10, time_step: 0.1}
+)";
+
+using fs::core::MatX;
+using fs::core::VecX;
+
+VecX residual(const fs::engine::system::System& sys, const VecX& q, const VecX& v, const VecX& a) {
+  fs::engine::system::Assembly out(sys.size());
+  out.reset(false);
+  sys.assemble({q, v, a, 3.0, 1.0, false}, out);
+  return out.residual;
+}
+
+double tangent_error(const fs::engine::system::System& sys, const VecX& q, const VecX& v,
+                     const VecX& a, int which, const MatX& analytic) {
+  const int n = sys.size();
+  double worst = 0;
+  for (int k = 0; k < n; ++k) {
+    VecX p[3] = {q, v, a}, m[3] = {q, v, a};
+    const double h = 1e-6 * (1.0 + std::abs(p[which](k)));
+    p[which](k) += h;
+    m[which](k) -= h;
+    const VecX fd = (residual(sys, p[0], p[1], p[2]) - residual(sys, m[0], m[1], m[2])) / (2 * h);
+    const double norm = analytic.col(k).norm();
+    if (norm == 0) {  // a column without terms (a lambda's rate): noise against the whole
+      worst = std::max(worst, fd.norm() / analytic.norm());
+      continue;
+    }
+    // body columns against the whole matrix (as tangent_test.cpp: the body's own tiny
+    // velocity terms), line columns against their own norm
+    const double e = (fd - analytic.col(k)).norm() / (k < 6 ? analytic.norm() : norm);
+    worst = std::max(worst, e);
+  }
+  return worst;
+}
+
+TEST(LinesSystemTangent, LineOnABodyMatchesFiniteDifferences) {
+  const auto sys = fs::engine::system::build_system(fs::testing::case_from_yaml(kLineOnBody));
+  const int n = sys.size();
+  ASSERT_EQ(n, 6 + 8 * 5 - 1);
+  // a perturbed state away from the catenary start, moving
+  VecX q = sys.initial_q();
+  VecX v(n), a(n);
+  for (int i = 0; i < n; ++i) {
+    const double u = std::sin(1.7 * i + 0.3);
+    const int k = i - 6;
+    const bool end_position = k >= 0 && (k < 6 || (k >= 32 && k < 38)) && k % 2 == 0;
+    q(i) += (i < 6 ? 0.02 : (end_position ? 1e-5 : 0.05)) * u;
+    v(i) = 0.3 * std::cos(0.9 * i) * (i < 6 && i >= 3 ? 0.1 : 1.0);
+    a(i) = 0.05 * std::sin(2.3 * i) * (i < 6 && i >= 3 ? 0.1 : 1.0);
+  }
+  // the body end node follows the body point (end unknowns are offsets from its start)
+  const fs::core::Vec3 p(10, 3, -20);
+  const fs::core::Vec3 moved =
+      fs::engine::bodies::point_position(fs::engine::bodies::make_pose(q.head<6>()), p) -
+      fs::engine::bodies::point_position(fs::engine::bodies::make_pose(sys.initial_q().head<6>()),
+                                         p);
+  for (int i = 0; i < 3; ++i) q(6 + 32 + 2 * i) += moved(i);
+  fs::engine::system::Assembly out(n);
+  out.reset(true);
+  sys.assemble({q, v, a, 3.0, 1.0, false}, out);
+  const double e_m = tangent_error(sys, q, v, a, 2, out.M);
+  const double e_c = tangent_error(sys, q, v, a, 1, out.C);
+  const VecX zero = VecX::Zero(n);
+  out.reset(true);
+  sys.assemble({q, zero, a, 3.0, 1.0, false}, out);
+  const double e_k = tangent_error(sys, q, zero, a, 0, out.K);
+  // statics: the static part only
+  out.reset(true);
+  sys.assemble({q, zero, zero, 0.0, 0.0, true}, out);
+  auto static_residual = [&](const VecX& x) {
+    fs::engine::system::Assembly r(n);
+    r.reset(false);
+    sys.assemble({x, zero, zero, 0.0, 0.0, true}, r);
+    return r.residual;
+  };
+  double e_ks = 0;
+  for (int k = 0; k < n; ++k) {
+    VecX p = q, m = q;
+    const double h = 1e-6 * (1.0 + std::abs(q(k)));
+    p(k) += h;
+    m(k) -= h;
+    const VecX fd = (static_residual(p) - static_residual(m)) / (2 * h);
+    e_ks = std::max(e_ks, (fd - out.K.col(k)).norm() / out.K.col(k).norm());
+  }
+  std::printf("[tangent] line on a body: K %.2e (statics %.2e), C %.2e, M %.2e\n", e_k, e_ks, e_c,
+              e_m);
+  EXPECT_LT(e_m, 1e-6);
+  EXPECT_LT(e_c, 1e-5);
+  EXPECT_LT(e_k, 1e-5);
+  EXPECT_LT(e_ks, 1e-5);
+}
+
+}  // namespace
