@@ -70,6 +70,9 @@ RunOutcome run_case(const model::Case& c, const RunOptions& options) {
   out.timing.statics_s = seconds_since(t0);
 
   engine::analysis::Recorder recorder(sys);
+  if (c.environment.waves.spectrum != model::WaveSpectrum::none) {
+    recorder.record_wave_elevation(engine::environment::make_wave_field(c.environment));
+  }
   double dt_out = 1.0;
   if (c.analysis.type == model::AnalysisType::statics) {
     recorder.record(0.0, out.statics.q, core::VecX::Zero(sys.size()));

@@ -10,6 +10,7 @@ Recorder::Recorder(const system::System& sys)
       line_b_(sys.lines().size()) {}
 
 void Recorder::record(double t_s, const core::VecX& q, const core::VecX& v) {
+  if (waves_) elevation_.push_back(waves_->elevation(0.0, 0.0, t_s));
   time_s_.push_back(t_s);
   for (std::size_t b = 0; b < sys_.bodies().size(); ++b) {
     const int off = sys_.bodies()[b]->offset();
@@ -50,6 +51,14 @@ std::vector<core::Dataset> Recorder::datasets() const {
     d.column_names = {"tension"};
     d.column_units = {"N"};
     d.values = tension_[s];
+    out.push_back(std::move(d));
+  }
+  if (waves_) {
+    core::Dataset d;
+    d.path = "environment/wave_elevation";
+    d.column_names = {"elevation"};
+    d.column_units = {"m"};
+    d.values = elevation_;
     out.push_back(std::move(d));
   }
   return out;

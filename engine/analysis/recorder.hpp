@@ -3,9 +3,11 @@
 // (x y z in m, roll pitch yaw in rad), each line's end tensions lambda |r'| (N) and each
 // connection's tension (N).
 
+#include <optional>
 #include <vector>
 
 #include "engine/core/results.hpp"
+#include "engine/environment/wave_kinematics.hpp"
 #include "engine/system/system.hpp"
 
 namespace floatsweep::engine::analysis {
@@ -13,6 +15,8 @@ namespace floatsweep::engine::analysis {
 class Recorder {
  public:
   explicit Recorder(const system::System& sys);
+  /// Also records the wave elevation (m) at the global origin: `environment/wave_elevation`.
+  void record_wave_elevation(environment::WaveField field) { waves_ = std::move(field); }
   void record(double t_s, const core::VecX& q, const core::VecX& v);
   std::size_t samples() const { return time_s_.size(); }
   const std::vector<double>& time_s() const { return time_s_; }
@@ -27,6 +31,8 @@ class Recorder {
   std::vector<std::vector<double>> motion_;           ///< per body, nt x 6 row-major
   std::vector<std::vector<double>> tension_;          ///< per spring, nt
   std::vector<std::vector<double>> line_a_, line_b_;  ///< per line, nt: end tensions
+  std::optional<environment::WaveField> waves_;
+  std::vector<double> elevation_;  ///< m, at (0, 0)
 };
 
 }  // namespace floatsweep::engine::analysis

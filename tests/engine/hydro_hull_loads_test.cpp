@@ -5,7 +5,9 @@
 
 #include <cmath>
 
+#include "engine/analysis/statics.hpp"
 #include "engine/hydro/hull_loads.hpp"
+#include "engine/system/system.hpp"
 
 namespace fh = floatsweep::engine::hydro;
 namespace fm = floatsweep::model;
@@ -93,6 +95,24 @@ TEST(HullLoads, AHullMovingWithTheCurrentFeelsNothing) {
   comp.assemble({q, v, a, 10.0, 1.0, false}, out);
   const double q_dyn = 0.5 * 1025.0 * 1.44;
   EXPECT_NEAR(-out.residual(5), -q_dyn * 0.05 * 310.0 * 310.0 * 18.0, 1e-2);
+}
+
+TEST(HullLoads, CurrentOffsetsAMooredHullByForceOverStiffness) {
+  // A hull free in surge only, on a 2e5 N/m spring, in a head current of 1.2 m/s towards +x:
+  // the static offset is F / k with F = 1/2 rho Cx(0) L T V^2 (hand value).
+  fm::Case c;
+  c.name = "current-offset";
+  c.environment = current_env(0.0);
+  auto b = body_with_current();
+  b.inertia_cog_kg_m2 = Eigen::Matrix3d::Identity() * 1e10;
+  b.fixed_dofs = {false, true, true, true, true, true};
+  b.stiffness(0, 0) = 2.0e5;
+  c.bodies.push_back(b);
+  c.analysis.type = fm::AnalysisType::statics;
+  auto sys = floatsweep::engine::system::build_system(c);
+  const auto eq = floatsweep::engine::analysis::solve_statics(sys, sys.initial_q());
+  const double force = 0.5 * 1025.0 * 1.44 * 0.9 * 310.0 * 18.0;
+  EXPECT_NEAR(eq.q(0), force / 2.0e5, 1e-9 * force / 2.0e5);
 }
 
 }  // namespace
