@@ -66,8 +66,8 @@ HullLoadComponent::HullLoadComponent(std::string name, int offset, const model::
   }
 }
 
-core::Vec6 HullLoadComponent::generalised_load(const core::Vec6& q, const core::Vec6& v,
-                                               double t_s, double ramp, bool statics) const {
+core::Vec6 HullLoadComponent::generalised_load(const core::Vec6& q, const core::Vec6& v, double t_s,
+                                               double ramp, bool statics) const {
   const bodies::Pose pose = bodies::make_pose(q);
   const core::Mat6 j = bodies::body_velocity_map(q, v).J;
   const core::Vec6 nu = j * v;  // body-axes velocity: the hull's own motion through the fluid

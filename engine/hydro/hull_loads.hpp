@@ -3,8 +3,8 @@
 // slow horizontal motion (docs/theory.md section 10):
 // - table model (OCIMF style), with the relative heading theta of the flow in body axes
 //   (the direction the fluid moves, counter-clockwise from the body's x axis) and |V| its speed:
-//     wind:    Fx = q Cx(theta) A_frontal, Fy = q Cy(theta) A_lateral, Mz = q Cmz(theta) A_lateral L
-//     current: Fx = q Cx(theta) L T,       Fy = q Cy(theta) L T,       Mz = q Cmz(theta) L^2 T
+//     wind:    Fx = q Cx(theta) A_frontal, Fy = q Cy(theta) A_lateral, Mz = q Cmz(theta) A_lateral
+//     L current: Fx = q Cx(theta) L T,       Fy = q Cy(theta) L T,       Mz = q Cmz(theta) L^2 T
 //   with q = rho |V|^2 / 2 (the dissertation's eqs. 9.4-9.5 for the current); a table from 0 to
 //   180 deg is mirrored for a hull symmetric about its centreline (Cx even, Cy and Cmz odd);
 // - coefficient model: F = c |V| V along the relative flow, applied at `centre` (body axes).
@@ -39,8 +39,8 @@ class HullLoadComponent : public system::Component {
   void assemble(const system::State& s, system::Assembly& out) const override;
 
  private:
-  core::Vec6 generalised_load(const core::Vec6& q, const core::Vec6& v, double t_s,
-                              double ramp, bool statics) const;
+  core::Vec6 generalised_load(const core::Vec6& q, const core::Vec6& v, double t_s, double ramp,
+                              bool statics) const;
 
   std::string name_;
   int offset_;

@@ -38,14 +38,14 @@ Eigen::MatrixXd infinite_frequency_added_mass(const HydroDatabase& db) {
 }
 
 HydroSetComponent::HydroSetComponent(std::string name, std::shared_ptr<const HydroDatabase> db,
-                                     std::vector<HydroLink> links,
-                                     const model::Environment& env, HydroSetOptions options,
-                                     const core::SourceLocation& where)
+                                     std::vector<HydroLink> links, const model::Environment& env,
+                                     HydroSetOptions options, const core::SourceLocation& where)
     : name_(std::move(name)), db_(std::move(db)), links_(std::move(links)), options_(options) {
   a_inf_ = select_blocks(infinite_frequency_added_mass(*db_), links_, options_.interaction);
   if (options_.time_step_s > 0.0) {
     std::vector<Eigen::MatrixXd> b;
-    for (const auto& full : db_->damping) b.push_back(select_blocks(full, links_, options_.interaction));
+    for (const auto& full : db_->damping)
+      b.push_back(select_blocks(full, links_, options_.interaction));
     k_ = retardation_functions(db_->omega_rad_s, b, options_.time_step_s,
                                std::max(options_.memory_s, 2.0 * options_.time_step_s));
     memory_.emplace(*k_);
@@ -130,7 +130,8 @@ void HydroSetComponent::assemble(const system::State& s, system::Assembly& out) 
   if (!out.with_tangent() || s.statics) return;
   for (std::size_t a = 0; a < nb; ++a) {
     for (std::size_t b = 0; b < nb; ++b) {
-      const Eigen::Index ra = static_cast<Eigen::Index>(6 * a), rb = static_cast<Eigen::Index>(6 * b);
+      const Eigen::Index ra = static_cast<Eigen::Index>(6 * a),
+                         rb = static_cast<Eigen::Index>(6 * b);
       out.M.block<6, 6>(links_[a].offset, links_[b].offset) +=
           j[a].transpose() * a_inf_.block<6, 6>(ra, rb) * j[b];
       if (memory_) {

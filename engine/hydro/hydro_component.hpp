@@ -33,9 +33,9 @@ struct HydroLink {
 struct HydroSetOptions {
   model::Interaction interaction = model::Interaction::combined;
   model::WaveDrift drift = model::WaveDrift::none;
-  double memory_s = 60.0;     ///< radiation memory length
-  double time_step_s = 0.0;   ///< the run's step (K is sampled on it); 0: statics only
-  bool waves = false;         ///< whether the environment has waves
+  double memory_s = 60.0;    ///< radiation memory length
+  double time_step_s = 0.0;  ///< the run's step (K is sampled on it); 0: statics only
+  bool waves = false;        ///< whether the environment has waves
 };
 
 class HydroSetComponent : public system::Component {

@@ -37,7 +37,8 @@ class RadiationMemory {
  private:
   RetardationFunctions k_;
   Eigen::MatrixXd half_h_k0_;
-  std::vector<Eigen::VectorXd> history_;  ///< ring buffer: history_[(head_ - i) mod size] = nu_{n-i}
+  std::vector<Eigen::VectorXd>
+      history_;  ///< ring buffer: history_[(head_ - i) mod size] = nu_{n-i}
   std::size_t head_ = 0;
   std::size_t filled_ = 0;  ///< how many committed velocities the buffer holds
   Eigen::VectorXd mu_n_, nu_n_, sum_, constant_;

@@ -111,7 +111,8 @@ void WaveLoads::interpolate_body(int i, double beta_rel_deg) {
     const double w = comp_[static_cast<std::size_t>(j)].omega_rad_s;
     x_[ii].row(j) =
         interpolate_excitation(*db_.excitation, w, beta_rel_deg).x.segment<6>(m0).transpose();
-    if (md) d_[ii].row(j) = interpolate_mean_drift(*md, w, beta_rel_deg).f.segment<6>(m0).transpose();
+    if (md)
+      d_[ii].row(j) = interpolate_mean_drift(*md, w, beta_rel_deg).f.segment<6>(m0).transpose();
     mean += std::norm(amp_[ii](j)) * d_[ii].row(j).transpose();
   }
   sqrt_d_[ii] = d_[ii].cwiseAbs().cwiseSqrt();

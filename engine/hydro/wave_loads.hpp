@@ -7,7 +7,8 @@
 // bodies WAMIT placed itself):
 //   first order   F1(t) = Re sum_j X_j(beta_rel) z_j(t)                     (WAMIT Re{X e^{iwt}})
 //   mean drift    Fm    = sum_j |A_j|^2 D(w_j, beta_rel)
-//   Newman        F2(t) = Re[ P conj(Pt) ],  P = sum_j sgn(D_j) sqrt|D_j| z_j, Pt = sum_j sqrt|D_j| z_j
+//   Newman        F2(t) = Re[ P conj(Pt) ],  P = sum_j sgn(D_j) sqrt|D_j| z_j, Pt = sum_j sqrt|D_j|
+//   z_j
 //                 (Q_jk ~ sgn(D_j) sqrt|D_j D_k|; exactly |P|^2 when all D_j share a sign)
 //   full QTF      F2(t) = Re sum_j sum_k z_j conj(z_k) Q(w_j, w_k)  (WAMIT .12d, whole square)
 //                 Q is bilinear between the QTF's own frequencies w_a: Q(w_j, w_k) =
@@ -69,9 +70,9 @@ class WaveLoads {
   std::vector<double> yaw_cached_deg_;
   // Per body i, as matrices over the components j so that each load is one matrix-vector
   // product per step.
-  std::vector<Eigen::VectorXcd> amp_;   ///< A_ij (n)
-  std::vector<Eigen::MatrixXcd> x_;     ///< X_ij (n x 6)
-  std::vector<Eigen::MatrixXd> d_;      ///< D_ij mean drift (n x 6)
+  std::vector<Eigen::VectorXcd> amp_;                    ///< A_ij (n)
+  std::vector<Eigen::MatrixXcd> x_;                      ///< X_ij (n x 6)
+  std::vector<Eigen::MatrixXd> d_;                       ///< D_ij mean drift (n x 6)
   std::vector<Eigen::MatrixXd> sqrt_d_, signed_sqrt_d_;  ///< sqrt|D_ij|, sgn(D_ij) sqrt|D_ij|
   // Full QTF: each component's two interpolation weights on the compacted QTF grid, and per
   // body and mode the G x G block of the QTF there (empty for a mode that is zero).

@@ -22,8 +22,8 @@ namespace {
 
 void check_supported(const model::Case& c) {
   const auto& env = c.environment;
-  const bool any_hydro =
-      std::any_of(c.bodies.begin(), c.bodies.end(), [](const auto& b) { return !b.hydro.set.empty(); });
+  const bool any_hydro = std::any_of(c.bodies.begin(), c.bodies.end(),
+                                     [](const auto& b) { return !b.hydro.set.empty(); });
   if (env.waves.spectrum != model::WaveSpectrum::none && !any_hydro) {
     unsupported(c, {}, "environment.waves",
                 "waves on bodies without a hydro data set (nothing for them to act on)");
@@ -76,10 +76,10 @@ void add_hydro(const model::Case& c, const HydroLibrary& library,
       if (b.hydro.body > db.body_count) {
         core::SourceLocation at = b.where;
         at.key_path = "bodies[" + b.name + "].hydro.body";
-        throw core::InputError(at,
-                               "a body of data set '" + set.name + "' (1 to " +
-                                   std::to_string(db.body_count) + ")",
-                               std::to_string(b.hydro.body));
+        throw core::InputError(
+            at,
+            "a body of data set '" + set.name + "' (1 to " + std::to_string(db.body_count) + ")",
+            std::to_string(b.hydro.body));
       }
       hydro::HydroLink link;
       link.set_body = b.hydro.body - 1;
@@ -105,7 +105,8 @@ void add_hydro(const model::Case& c, const HydroLibrary& library,
     opt.interaction = c.analysis.interaction;
     opt.drift = c.analysis.wave_drift;
     opt.memory_s = set.memory_s;
-    opt.time_step_s = c.analysis.type == model::AnalysisType::statics ? 0.0 : c.analysis.time_step_s;
+    opt.time_step_s =
+        c.analysis.type == model::AnalysisType::statics ? 0.0 : c.analysis.time_step_s;
     opt.waves = c.environment.waves.spectrum != model::WaveSpectrum::none;
     core::SourceLocation at = set.where;
     if (at.key_path.empty()) at.key_path = "hydro[" + set.name + "]";

@@ -24,8 +24,8 @@ const std::string kRoot =
     FLOATSWEEP_SHARED_DATA_DIR "/hydro/iea15_umaine_volturnus_semi/IEA-15-240-RWT-UMaineSemi";
 
 const fh::HydroDatabase& database() {
-  static const auto db = std::make_unique<fh::HydroDatabase>(
-      floatsweep::io::read_wamit(kRoot, 1.0, 1025.0, 9.80665));
+  static const auto db =
+      std::make_unique<fh::HydroDatabase>(floatsweep::io::read_wamit(kRoot, 1.0, 1025.0, 9.80665));
   return *db;
 }
 

@@ -123,8 +123,8 @@ TEST(WaveDrift, FullQtfEqualsTheDirectDoubleSum) {
   // Q interpolated by the data set's own routine: the engine's grid rewriting must agree.
   const auto db = synthetic(false);
   const auto comps = record();
-  const fh::WaveLoads full(db, {0}, {Eigen::Vector2d::Zero()}, comps, 0.0,
-                           fm::WaveDrift::full_qtf, {});
+  const fh::WaveLoads full(db, {0}, {Eigen::Vector2d::Zero()}, comps, 0.0, fm::WaveDrift::full_qtf,
+                           {});
   Eigen::VectorXd f1, f2;
   for (double t : {0.0, 13.7, 250.0, 1234.5}) {
     full.evaluate(t, f1, f2);

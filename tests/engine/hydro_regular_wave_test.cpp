@@ -28,12 +28,14 @@ namespace {
 const std::string kData = FLOATSWEEP_SHARED_DATA_DIR "/hydro";
 constexpr double kRho = 1025.0, kG = 9.80665;
 
-bool have(const std::string& root) { return std::filesystem::exists(root + ".1"); }
+bool have(const std::string& root) {
+  return std::filesystem::exists(root + ".1");
+}
 
 // Steady complex amplitude of each coordinate: least-squares fit of p cos wt + q sin wt + r
 // over the last `periods` periods; the amplitude is p - i q (x = Re{(p - i q) e^{iwt}}).
-Eigen::VectorXcd fitted_amplitudes(const fs::engine::analysis::Recorder& rec, int nbodies,
-                                   double w, double t_from) {
+Eigen::VectorXcd fitted_amplitudes(const fs::engine::analysis::Recorder& rec, int nbodies, double w,
+                                   double t_from) {
   const auto ds = rec.datasets();
   Eigen::VectorXcd out(6 * nbodies);
   for (int b = 0; b < nbodies; ++b) {
@@ -80,17 +82,20 @@ Outcome compare(const std::string& yaml, double period, double height) {
   Eigen::VectorXcd f = ex.x.head(n) * (0.5 * height);
   for (int b = 0; b < nb; ++b) {
     const auto& body = c.bodies[static_cast<std::size_t>(b)];
-    const fs::core::Mat6 mb = fs::engine::bodies::rigid_body_mass_matrix(
-        body.mass_kg, body.cog_m, body.inertia_cog_kg_m2);
-    fs::core::Mat6 cmat = db.hydrostatics->block<6, 6>(6 * (body.hydro.body - 1),
-                                                        6 * (body.hydro.body - 1)) + body.stiffness;
+    const fs::core::Mat6 mb = fs::engine::bodies::rigid_body_mass_matrix(body.mass_kg, body.cog_m,
+                                                                         body.inertia_cog_kg_m2);
+    fs::core::Mat6 cmat =
+        db.hydrostatics->block<6, 6>(6 * (body.hydro.body - 1), 6 * (body.hydro.body - 1)) +
+        body.stiffness;
     const double weight_term = -body.mass_kg * kG * body.cog_m.z();  // -m g z_G (roll, pitch)
     cmat(3, 3) += weight_term;
     cmat(4, 4) += weight_term;
-    z.block<6, 6>(6 * b, 6 * b) += (-w * w * mb + std::complex<double>(0, w) * body.linear_damping +
-                                    cmat).cast<std::complex<double>>();
+    z.block<6, 6>(6 * b, 6 * b) +=
+        (-w * w * mb + std::complex<double>(0, w) * body.linear_damping + cmat)
+            .cast<std::complex<double>>();
   }
-  z += (-w * w * rad.added_mass + std::complex<double>(0, w) * rad.damping).topLeftCorner(n, n)
+  z += (-w * w * rad.added_mass + std::complex<double>(0, w) * rad.damping)
+           .topLeftCorner(n, n)
            .cast<std::complex<double>>();
   // Fixed coordinates: identity rows and columns, no load.
   for (int i = 0; i < n; ++i) {
@@ -182,22 +187,25 @@ analysis: {type: dynamic, duration: 400, time_step: %g, ramp: 60, output_interva
 }
 
 TEST(RegularWaves, Rm3TwoBodiesCombinedMatchFrequencyDomain) {
-  if (!have(kData + "/wecsim_rm3_two_body/rm3")) GTEST_SKIP() << "shared data not found at " << kData;
+  if (!have(kData + "/wecsim_rm3_two_body/rm3"))
+    GTEST_SKIP() << "shared data not found at " << kData;
   // One WAMIT run with both bodies: the 12 x 12 added mass and damping and the 12 excitations
   // couple the float's and the spar's heave. The reference keeps the full 12 x 12 matrices.
   for (double period : {4.0, 6.0, 8.0, 10.0, 12.0}) {
     const Outcome o = compare(rm3_case(period, period / 100.0, "combined"), period, 1.0);
     for (int k : {2, 8}) {  // float heave, spar heave
       const std::complex<double> td = o.time_domain(k), fd = o.frequency_domain(k);
-      std::printf("RM3 T %5.1f s dof %d: time domain %.5g at %.4f rad, frequency domain %.5g at %.4f\n",
-                  period, k, std::abs(td), std::arg(td), std::abs(fd), std::arg(fd));
+      std::printf(
+          "RM3 T %5.1f s dof %d: time domain %.5g at %.4f rad, frequency domain %.5g at %.4f\n",
+          period, k, std::abs(td), std::arg(td), std::abs(fd), std::arg(fd));
       EXPECT_LT(std::abs(td - fd), 0.02 * std::abs(fd)) << "period " << period << " dof " << k;
     }
   }
 }
 
 TEST(RegularWaves, Rm3InteractionNoneDropsTheCoupling) {
-  if (!have(kData + "/wecsim_rm3_two_body/rm3")) GTEST_SKIP() << "shared data not found at " << kData;
+  if (!have(kData + "/wecsim_rm3_two_body/rm3"))
+    GTEST_SKIP() << "shared data not found at " << kData;
   // With `none` only each body's own blocks act: the spar's heave changes measurably at 8 s,
   // so the coupling blocks really are what `combined` adds.
   const Outcome combined = compare(rm3_case(8.0, 0.08, "combined"), 8.0, 1.0);

@@ -13,7 +13,9 @@ namespace fh = floatsweep::engine::hydro;
 
 namespace {
 
-double b_exact(double w) { return w * w * std::exp(-w * w); }
+double b_exact(double w) {
+  return w * w * std::exp(-w * w);
+}
 double k_exact(double t) {
   return std::exp(-t * t / 4.0) * (1.0 - t * t / 2.0) / (2.0 * std::sqrt(std::numbers::pi));
 }

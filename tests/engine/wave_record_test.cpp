@@ -25,7 +25,8 @@ environment:
   waves: {spectrum: jonswap, hs: 6.0, tp: 10.0, gamma: 3.3, heading: 30,
           omega_min: 0.25, omega_max: 2.0, components: 200, seed: 4}
 hydro:
-  - {name: spar, wamit: )" + kSpar + R"(}
+  - {name: spar, wamit: )" +
+                           kSpar + R"(}
 bodies:
   - {name: spar, hydro: {set: spar, body: 1}, mass: 7466330, cog: [0, 0, -89.9155],
      inertia: [[4.22923e9, 0, 0], [0, 4.22923e9, 0], [0, 0, 1.6423e8]], hydrostatics: wamit,
