@@ -9,3 +9,8 @@ target_compile_definitions(fs_scheduler PUBLIC FLOATSWEEP_VERSION="${PROJECT_VER
 add_executable(floatsweep cli/main.cpp)
 target_link_libraries(floatsweep PRIVATE fs_scheduler)
 set_target_properties(floatsweep PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+
+# Campaigns spread over MPI ranks (scheduler/execute). MPI_Init is called only when a
+# launcher started the process, so a plain run needs no MPI runtime.
+find_package(MPI REQUIRED COMPONENTS C)
+target_link_libraries(fs_scheduler PUBLIC MPI::MPI_C)

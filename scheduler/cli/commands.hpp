@@ -2,6 +2,7 @@
 // The sub-commands of `floatsweep` (../shared/docs/case-format.md, "Command line").
 
 #include <string>
+#include <vector>
 
 namespace floatsweep::scheduler::cli {
 
@@ -12,7 +13,37 @@ struct RunArgs {
   bool profile = false;  ///< print a JSON line of timings and memory on stdout
 };
 
+/// `floatsweep campaign` (docs/campaigns.md, "Running a campaign").
+struct CampaignArgs {
+  std::string campaign_path;
+  std::string output_path;  ///< OUT.h5; required unless list
+  bool resume = false;      ///< continue into an existing OUT.h5 / OUT.h5.d
+  bool list = false;        ///< print the expanded cases, run nothing
+  bool quiet = false;
+  bool profile = false;           ///< print timings, overhead and peak memory as JSON
+  int threads = 0;                ///< OpenMP threads per case; 0: OpenMP's default
+  double index_interval_s = 1.0;  ///< rebuild OUT.h5 at most this often (s)
+};
+
 int run_command(const RunArgs& args);
+/// Every rank runs this under mpirun: rank 0 is the master, the others work.
+int campaign_command(const CampaignArgs& args);
+/// `floatsweep summary` of a campaign index: the case table and the chosen statistics.
+int campaign_summary_command(const std::string& results_path,
+                             const std::vector<std::string>& channels,
+                             const std::vector<std::string>& statistics);
+/// Whether `summary` should show the campaign table for this file.
+bool is_campaign_results(const std::string& results_path);
+/// `floatsweep hydro inspect ROOT`: what a WAMIT data set holds.
+struct HydroInspectArgs {
+  std::string root;           ///< WAMIT file root, without extension
+  double ulen_m = 1.0;        ///< WAMIT ULEN
+  double rho_kg_m3 = 1025.0;  ///< water density used to re-dimensionalise
+  double g_m_s2 = 9.80665;    ///< gravity used to re-dimensionalise
+  std::string case_path;      ///< optional: a case whose bodies use the set (for M, rho, g, ULEN)
+};
+int hydro_inspect_command(const HydroInspectArgs& args);
+
 int static_command(const std::string& case_path, bool json);
 int summary_command(const std::string& results_path, bool json);
 int validate_command(const std::string& path);

@@ -3,6 +3,8 @@
 
 #include <CLI/CLI.hpp>
 #include <iostream>
+#include <string>
+#include <vector>
 
 #include "scheduler/cli/commands.hpp"
 #include "scheduler/cli/exit_codes.hpp"
@@ -31,19 +33,54 @@ int main(int argc, char** argv) {
 
   std::string summary_file;
   bool summary_json = false;
+  std::vector<std::string> summary_channels, summary_statistics;
   auto* summary_cmd = app.add_subcommand("summary", "Statistics of every channel of every case");
   summary_cmd->add_option("results", summary_file, "Results file (HDF5)")->required();
   summary_cmd->add_flag("--json", summary_json, "JSON on stdout");
+  summary_cmd->add_option("--channel", summary_channels,
+                          "Campaign files: only this channel (repeatable), e.g. "
+                          "connections/hawser/tension");
+  summary_cmd->add_option("--statistic", summary_statistics,
+                          "Campaign files: only this statistic (repeatable): mean, std, min, "
+                          "max, rayleigh_mpm");
 
   std::string validate_file;
-  auto* validate_cmd = app.add_subcommand("validate", "Check a case file; run nothing");
-  validate_cmd->add_option("file", validate_file, "Case file (YAML)")->required();
+  cli::HydroInspectArgs hydro;
+  auto* hydro_cmd = app.add_subcommand("hydro", "Hydrodynamic data sets (WAMIT format)");
+  hydro_cmd->require_subcommand(1);
+  auto* inspect_cmd = hydro_cmd->add_subcommand(
+      "inspect", "What a data set holds: bodies, frequencies, headings, files, natural periods");
+  inspect_cmd->add_option("root", hydro.root, "WAMIT file root, without extension")->required();
+  inspect_cmd->add_option("--ulen", hydro.ulen_m, "WAMIT ULEN (m)");
+  inspect_cmd->add_option("--rho", hydro.rho_kg_m3, "Water density (kg/m^3)");
+  inspect_cmd->add_option("--g", hydro.g_m_s2, "Gravity (m/s^2)");
+  inspect_cmd->add_option("--case", hydro.case_path,
+                          "A case whose bodies use this data set: their masses give the natural "
+                          "periods (and the case's rho, g, ULEN are used)");
 
-  std::string campaign_file, campaign_out;
-  auto* campaign_cmd = app.add_subcommand("campaign", "Run every case of a campaign");
-  campaign_cmd->add_option("campaign", campaign_file, "Campaign file (YAML)")->required();
-  campaign_cmd->add_option("-o,--output", campaign_out, "Results file (HDF5)");
-  campaign_cmd->allow_extras();
+  auto* validate_cmd = app.add_subcommand("validate", "Check a case or campaign file; run nothing");
+  validate_cmd->add_option("file", validate_file, "Case or campaign file (YAML)")->required();
+
+  cli::CampaignArgs campaign;
+  auto* campaign_cmd = app.add_subcommand(
+      "campaign", "Run every case of a campaign (under mpirun -np N: spread over the ranks)");
+  campaign_cmd->add_option("campaign", campaign.campaign_path, "Campaign file (YAML)")->required();
+  campaign_cmd->add_option("-o,--output", campaign.output_path,
+                           "Results file (HDF5); the cases go to OUT.h5.d/ beside it");
+  campaign_cmd->add_flag("--resume", campaign.resume,
+                         "Continue a campaign into its existing results: finished cases are kept");
+  campaign_cmd->add_flag("--list", campaign.list, "Print the expanded cases; run nothing");
+  campaign_cmd
+      ->add_option("--threads", campaign.threads,
+                   "OpenMP threads per case (default: OpenMP's, OMP_NUM_THREADS)")
+      ->check(CLI::NonNegativeNumber);
+  campaign_cmd->add_flag("--quiet", campaign.quiet, "No progress on stderr");
+  campaign_cmd->add_flag("--profile", campaign.profile,
+                         "Print timings, overhead and peak memory of the master as JSON");
+  campaign_cmd
+      ->add_option("--index-interval", campaign.index_interval_s,
+                   "Rebuild OUT.h5 at most every this many seconds (default 1)")
+      ->check(CLI::NonNegativeNumber);
 
   try {
     app.parse(argc, argv);
@@ -56,13 +93,22 @@ int main(int argc, char** argv) {
   if (*static_cmd)
     return cli::guarded([&] { return cli::static_command(static_case, static_json); });
   if (*summary_cmd) {
-    return cli::guarded([&] { return cli::summary_command(summary_file, summary_json); });
+    return cli::guarded([&] {
+      // A campaign index shows its case table unless JSON (the contract's) is asked for.
+      if (!summary_json && cli::is_campaign_results(summary_file))
+        return cli::campaign_summary_command(summary_file, summary_channels, summary_statistics);
+      if (!summary_channels.empty() || !summary_statistics.empty()) {
+        std::cerr << "floatsweep: error: --channel and --statistic apply to the table of a "
+                     "campaign file (floatsweep campaign -o ...), not to "
+                  << summary_file << (summary_json ? " with --json" : "") << "\n";
+        return int{cli::kBadInput};
+      }
+      return cli::summary_command(summary_file, summary_json);
+    });
   }
   if (*validate_cmd) return cli::guarded([&] { return cli::validate_command(validate_file); });
-  if (*campaign_cmd) {
-    std::cerr << "floatsweep: error: campaigns are not in this version yet (the scheduler "
-                 "issue); run a case with `floatsweep run`\n";
-    return cli::kBadInput;
-  }
+  if (*inspect_cmd) return cli::guarded([&] { return cli::hydro_inspect_command(hydro); });
+  // Not guarded here: every MPI rank runs it, and only the master reports errors.
+  if (*campaign_cmd) return cli::campaign_command(campaign);
   return cli::kBadInput;
 }

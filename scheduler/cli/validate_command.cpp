@@ -1,17 +1,58 @@
+#include <fstream>
 #include <iostream>
+#include <string>
 
-#include "engine/system/system.hpp"
 #include "io/case_reader.hpp"
+#include "scheduler/campaign/campaign_reader.hpp"
+#include "scheduler/campaign/expand.hpp"
 #include "scheduler/cli/commands.hpp"
 #include "scheduler/cli/exit_codes.hpp"
+#include "scheduler/load_hydro.hpp"
 
 namespace floatsweep::scheduler::cli {
+namespace {
+
+// A campaign file says so in its top key. Looked for in the text, not with a YAML parser:
+// campaign files may write key paths with brackets in flow style, which only the campaign
+// reader accepts.
+bool is_campaign_file(const std::string& path) {
+  std::ifstream in(path);
+  std::string line;
+  while (std::getline(in, line))
+    if (line.rfind("floatsweep_campaign", 0) == 0) {
+      const auto rest = line.find_first_not_of(" \t", 19);
+      if (rest != std::string::npos && line[rest] == ':') return true;
+    }
+  return false;
+}
+
+const char* design_name(CampaignDesign d) {
+  switch (d) {
+    case CampaignDesign::grid:
+      return "grid";
+    case CampaignDesign::zip:
+      return "zip";
+    case CampaignDesign::lhs:
+      return "lhs";
+  }
+  return "?";
+}
+
+}  // namespace
 
 int validate_command(const std::string& path) {
+  if (is_campaign_file(path)) {
+    const CampaignSpec spec = read_campaign(path);
+    const auto cases = expand(spec);
+    std::cout << path << ": ok (campaign " << spec.name << ", design " << design_name(spec.design)
+              << ", " << spec.parameters.size() << " parameters, " << cases.size()
+              << " cases, base " << spec.base_file << ")\n";
+    return kOk;
+  }
   const model::Case c = io::read_case(path);
   // Also refuse what this version cannot run, so that `validate` never passes a case `run`
   // would reject.
-  const auto sys = engine::system::build_system(c);
+  const auto sys = build_case_system(c);
   std::cout << path << ": ok (" << c.bodies.size() << " bodies, " << c.connections.size()
             << " connections, " << c.lines.size() << " lines, " << sys.size() << " unknowns)\n";
   return kOk;

@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """The command line as the contract gives it: `static --json`, `validate`, `--version`,
-`--help` on every command, and the campaign command's clear refusal for now.
+`--help` on every command, and `hydro inspect`.
 
 Usage: /usr/bin/python3 tests/cli/commands_test.py PATH/TO/floatsweep
 
@@ -62,10 +62,29 @@ def simple_commands(fs):
           r.stderr)
 
 
+def hydro_inspect(fs):
+    root = os.path.join(ROOT, "..", "shared", "data", "hydro", "oc3_hywind_spar", "spar")
+    r = run([fs, "hydro", "inspect", os.path.join(ROOT, "no", "such", "set")])
+    check("hydro inspect of a missing set exits 2", r.returncode == 2 and ".1" in r.stderr,
+          r.stderr)
+    if not os.path.exists(root + ".1"):
+        print("SKIP hydro inspect on OC3: shared data not found at", root)
+        return
+    r = run([fs, "hydro", "inspect", root])
+    check("hydro inspect lists the data set",
+          r.returncode == 0 and "1 body" in r.stdout and "37 headings" in r.stdout, r.stdout)
+    # Heave natural period of the OC3 spar with the full system mass 8,066,048 kg (references):
+    # published 0.0324 Hz; A33 and C33 from the file.
+    case = os.path.join(ROOT, "campaigns", "bench", "oc3-spar-storm.yaml")
+    r = run([fs, "hydro", "inspect", root, "--case", case])
+    check("hydro inspect gives a heave period", "heave: T =" in r.stdout, r.stdout)
+
+
 def main():
     fs = sys.argv[1]
     static_json(fs)
     simple_commands(fs)
+    hydro_inspect(fs)
     return TALLY.summary()
 
 
