@@ -53,13 +53,15 @@ HydroSetComponent::HydroSetComponent(std::string name, std::shared_ptr<const Hyd
   if (options_.waves) {
     std::vector<int> set_bodies;
     std::vector<Eigen::Vector2d> origins;
+    std::vector<double> yaws;
     for (const auto& l : links_) {
       set_bodies.push_back(l.set_body);
       origins.push_back(l.phase_origin_m);
+      yaws.push_back(l.initial_yaw_rad);
     }
     waves_.emplace(*db_, set_bodies, origins,
                    environment::discretise(env.waves, env.water_depth_m, env.gravity_m_s2),
-                   env.waves.heading_deg, options_.drift, where);
+                   env.waves.heading_deg, options_.drift, where, yaws);
   }
 }
 

@@ -28,6 +28,7 @@ struct HydroLink {
   std::string name;
   /// Where the wave phase is taken for this body (m): its WAMIT origin in the case's frame.
   Eigen::Vector2d phase_origin_m = Eigen::Vector2d::Zero();
+  double initial_yaw_rad = 0.0;  ///< the case's initial yaw: the first relative wave heading
 };
 
 struct HydroSetOptions {

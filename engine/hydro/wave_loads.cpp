@@ -40,7 +40,8 @@ void check_frequencies(const std::vector<environment::WaveComponent>& comp,
 WaveLoads::WaveLoads(const HydroDatabase& db, std::vector<int> set_bodies,
                      std::vector<Eigen::Vector2d> phase_origin_m,
                      std::vector<environment::WaveComponent> components, double heading_deg,
-                     model::WaveDrift drift, const core::SourceLocation& where)
+                     model::WaveDrift drift, const core::SourceLocation& where,
+                     std::vector<double> initial_yaw_rad)
     : db_(db),
       set_bodies_(std::move(set_bodies)),
       comp_(std::move(components)),
@@ -74,6 +75,9 @@ WaveLoads::WaveLoads(const HydroDatabase& db, std::vector<int> set_bodies,
   x_.resize(nb);
   d_.resize(nb);
   yaw_cached_deg_.assign(nb, 0.0);
+  for (std::size_t i = 0; i < nb && i < initial_yaw_rad.size(); ++i) {
+    yaw_cached_deg_[i] = initial_yaw_rad[i] * kDeg;
+  }
   mean_ = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(6 * nb));
   sqrt_d_.resize(nb);
   signed_sqrt_d_.resize(nb);
@@ -85,8 +89,9 @@ WaveLoads::WaveLoads(const HydroDatabase& db, std::vector<int> set_bodies,
       const double phase = c.phase_rad - c.wavenumber_rad_m * (o.x() * cb + o.y() * sb);
       amp_[i](static_cast<Eigen::Index>(j)) = std::polar(c.amplitude_m, phase);
     }
-    interpolate_body(static_cast<int>(i), heading_deg_);
-    if (drift_ == model::WaveDrift::full_qtf) build_qtf(static_cast<int>(i), heading_deg_);
+    const double beta_rel = heading_deg_ - yaw_cached_deg_[i];
+    interpolate_body(static_cast<int>(i), beta_rel);
+    if (drift_ == model::WaveDrift::full_qtf) build_qtf(static_cast<int>(i), beta_rel);
   }
 }
 

@@ -36,13 +36,15 @@ inline constexpr double kHeadingRefreshDeg = 0.5;
 
 class WaveLoads {
  public:
-  /// set_bodies: 0-based body indices in the data set; phase_origin_m: (x0, y0) per body.
+  /// set_bodies: 0-based body indices in the data set; phase_origin_m: (x0, y0) per body;
+  /// initial_yaw_rad: each body's yaw at the start (empty: all zero), for the relative heading.
   /// Throws core::InputError (at `where`) when the record's frequencies or heading are not
   /// covered by the data, or when the drift model needs data the set does not have.
   WaveLoads(const HydroDatabase& db, std::vector<int> set_bodies,
             std::vector<Eigen::Vector2d> phase_origin_m,
             std::vector<environment::WaveComponent> components, double heading_deg,
-            model::WaveDrift drift, const core::SourceLocation& where);
+            model::WaveDrift drift, const core::SourceLocation& where,
+            std::vector<double> initial_yaw_rad = {});
 
   int bodies() const { return static_cast<int>(set_bodies_.size()); }
   /// Re-interpolates body i's heading-dependent data if its yaw (rad) has moved enough.

@@ -88,6 +88,7 @@ void add_hydro(const model::Case& c, const HydroLibrary& library,
       // A single-body data set has its WAMIT origin at the body: take the wave phase at the
       // body's initial position. A multi-body set's frame is the case's own.
       if (db.body_count == 1) link.phase_origin_m = b.position.head<2>();
+      link.initial_yaw_rad = b.position(5);
       links.push_back(link);
       if (b.hydrostatics == model::HydrostaticsSource::wamit) {
         if (!db.hydrostatics) {

@@ -19,6 +19,7 @@
 #include "engine/hydro/hydro_interpolation.hpp"
 #include "io/wamit_reader.hpp"
 #include "scheduler/load_hydro.hpp"
+#include "scheduler/run_case.hpp"
 #include "tests/engine/case_text.hpp"
 
 namespace fs = floatsweep;
@@ -149,6 +150,32 @@ TEST(RegularWaves, Oc3SparMatchesFrequencyDomain) {
     }
     EXPECT_LT(std::abs(o.time_domain(1)), 1e-9);
   }
+}
+
+TEST(RegularWaves, Oc3SparTurnedWithTheWavesRespondsTheSame) {
+  if (!have(kData + "/oc3_hywind_spar/spar")) GTEST_SKIP() << "shared data not found at " << kData;
+  // Reference: frame invariance. The spar turned 90 deg (initial yaw) in waves travelling
+  // towards +y meets them at the same relative heading (0) as the unturned spar in waves
+  // towards +x: its global sway must equal the other's surge. (The OC3 springs are equal in
+  // surge and sway, so the moorings do not tell the two apart.)
+  std::string turned = spar_case(12.0, 0.12);
+  turned.replace(turned.find("heading: 0}"), 11, "heading: 90}");
+  turned.replace(turned.find("    stiffness"), 0, "    position: [0, 0, 0, 0, 0, 90]\n");
+  const auto a =
+      floatsweep::scheduler::run_case(fs::testing::case_from_yaml(spar_case(12.0, 0.12)));
+  const auto b = floatsweep::scheduler::run_case(fs::testing::case_from_yaml(turned));
+  auto stat = [](const auto& out, const std::string& name) {
+    for (const auto& c : out.results.channels)
+      if (c.name == name) return c.statistics;
+    ADD_FAILURE() << "no channel " << name;
+    return fs::core::Statistics{};
+  };
+  EXPECT_NEAR(stat(b, "bodies/spar/sway").std, stat(a, "bodies/spar/surge").std,
+              1e-3 * stat(a, "bodies/spar/surge").std);
+  // Roll and pitch are the body's own angles (Z-Y-X): the turned spar pitches as the other.
+  EXPECT_NEAR(stat(b, "bodies/spar/pitch").std, stat(a, "bodies/spar/pitch").std,
+              1e-3 * stat(a, "bodies/spar/pitch").std);
+  EXPECT_LT(stat(b, "bodies/spar/surge").std, 1e-6 * stat(a, "bodies/spar/surge").std);
 }
 
 std::string rm3_case(double period, double dt, const char* interaction) {
