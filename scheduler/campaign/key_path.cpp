@@ -75,15 +75,25 @@ KeyPath parse_key_path(const std::string& text) {
 namespace {
 
 std::string part_text(const KeyPathPart& p, bool first) {
+  // Appended piece by piece: GCC 12 warns falsely (-Wrestrict) on "literal" + std::string&&.
+  std::string text;
   switch (p.kind) {
     case KeyPathPart::Kind::key:
-      return (first ? "" : ".") + p.key;
+      if (!first) text += '.';
+      text += p.key;
+      break;
     case KeyPathPart::Kind::index:
-      return "[" + std::to_string(p.index) + "]";
+      text += '[';
+      text += std::to_string(p.index);
+      text += ']';
+      break;
     case KeyPathPart::Kind::name:
-      return "[" + p.key + "]";
+      text += '[';
+      text += p.key;
+      text += ']';
+      break;
   }
-  return "";
+  return text;
 }
 
 std::string describe(const YAML::Node& n) {
@@ -175,7 +185,9 @@ Walk walk(const YAML::Node& root, const KeyPath& path) {
         const YAML::Node& list = cur;
         next.reset(list[p.index]);
         w.last_index = p.index;
-        out += "[" + std::to_string(p.index) + "]";
+        out += '[';
+        out += std::to_string(p.index);
+        out += ']';
         break;
       }
       case KeyPathPart::Kind::name: {
@@ -190,7 +202,9 @@ Walk walk(const YAML::Node& root, const KeyPath& path) {
           if (name == p.key) {
             next.reset(item);
             w.last_index = k;
-            out += "[" + std::to_string(k) + "]";
+            out += '[';
+            out += std::to_string(k);
+            out += ']';
             found = true;
           } else if (!name.empty()) {
             names.push_back(name);
