@@ -95,9 +95,9 @@ struct HullLoad {
   HullLoadModel model = HullLoadModel::none;
   double frontal_area_m2 = 0.0;
   double lateral_area_m2 = 0.0;
-  double length_m = 0.0;         ///< Lpp, for current tables and the yaw-moment arm
-  double draft_m = 0.0;          ///< T, for current tables
-  std::string table_path;        ///< resolved; CSV columns angle_deg, cx, cy, cmz
+  double length_m = 0.0;   ///< Lpp, for current tables and the yaw-moment arm
+  double draft_m = 0.0;    ///< T, for current tables
+  std::string table_path;  ///< resolved; CSV columns angle_deg, cx, cy, cmz
   /// The table's rows (angle_deg, cx, cy, cmz), angle from 0 to 180 (mirrored) or 360.
   std::vector<std::array<double, 4>> table;
   double coefficient = 0.0;      ///< `coefficient` model: F = c V^2, N s^2/m^2

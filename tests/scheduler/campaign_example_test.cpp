@@ -5,8 +5,8 @@
 
 #include <set>
 
-#include "scheduler/campaign/campaign_reader.hpp"
 #include "io/case_reader.hpp"
+#include "scheduler/campaign/campaign_reader.hpp"
 #include "scheduler/campaign/expand.hpp"
 
 namespace floatsweep::scheduler {

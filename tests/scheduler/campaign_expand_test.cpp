@@ -6,8 +6,8 @@
 #include <map>
 #include <set>
 
-#include "scheduler/campaign/campaign_reader.hpp"
 #include "io/case_reader.hpp"
+#include "scheduler/campaign/campaign_reader.hpp"
 #include "scheduler/campaign/case_id.hpp"
 #include "scheduler/campaign/expand.hpp"
 #include "tests/scheduler/campaign_test_data.hpp"

@@ -1,5 +1,5 @@
-// scheduler/campaign/campaign_reader: valid campaigns read; each malformed one fails with a located error
-// (file, line, column, key path) saying what was expected and what was found.
+// scheduler/campaign/campaign_reader: valid campaigns read; each malformed one fails with a located
+// error (file, line, column, key path) saying what was expected and what was found.
 
 #include "scheduler/campaign/campaign_reader.hpp"
 
