@@ -223,7 +223,13 @@ void write_strings(const Target& t, hid_t parent, const std::string& name, const
   pointers.reserve(values.size());
   for (const std::string& value : values) pointers.push_back(value.c_str());
   if (!pointers.empty()) {
-    h5::check(H5Dwrite(dataset.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, pointers.data()),
+    // HDF5's default 1 MiB type-conversion buffer is zeroed on every write: for these few
+    // strings it cost a third of a campaign master's time per case. Size it to the data.
+    h5::PropertyList xfer{h5::check_id(H5Pcreate(H5P_DATASET_XFER), t.path, what)};
+    h5::check(H5Pset_buffer(xfer.get(), std::max<std::size_t>(4096, 64 * values.size()), nullptr,
+                            nullptr),
+              t.path, what);
+    h5::check(H5Dwrite(dataset.get(), type.get(), H5S_ALL, H5S_ALL, xfer.get(), pointers.data()),
               t.path, what);
   }
   write_string_attribute(t, dataset.get(), where, "units", "");
