@@ -55,6 +55,9 @@ def simple_commands(fs):
         check("%s --help" % cmd, r.returncode == 0 and "Usage" in r.stdout, r.stdout[:200])
     r = run([fs, "validate", QUICK])
     check("validate ok", r.returncode == 0 and "ok" in r.stdout, r.stdout + r.stderr)
+    r = run([fs, "validate", os.path.join(ROOT, "campaigns", "quickstart", "campaign.yaml")])
+    check("the demo's campaign validates", r.returncode == 0 and "6 cases" in r.stdout,
+          r.stdout + r.stderr)
     r = run([fs, "frobnicate"])
     check("unknown command exits non-zero", r.returncode != 0)
     r = run([fs, "summary", QUICK])
