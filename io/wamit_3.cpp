@@ -52,31 +52,17 @@ void read_excitation(const Table& t, engine::hydro::ExcitationSource source,
     throw core::InputError(core::SourceLocation{t.path, 0, 0, ""},
                            "rows " + layout + " at a finite period", "no data");
 
-  Axis periods, headings;
-  for (const auto& r : rows) {
-    periods.add(r.per);
-    headings.add(r.beta);
-  }
-  periods.finish();
-  headings.finish();
-
+  PeriodHeadingGrid grid(rows, n);
   engine::hydro::Excitation ex;
   ex.source = source;
   ex.file = t.path;
-  ex.omega_rad_s = omegas_of_periods(periods);
-  ex.headings_deg = headings.values();
-  const std::size_t nf = periods.size(), nh = headings.size();
-  ex.x.assign(nf, std::vector<Eigen::VectorXcd>(nh, Eigen::VectorXcd::Zero(n)));
-  std::vector<bool> seen(nf * nh * static_cast<std::size_t>(n), false);
+  ex.omega_rad_s = grid.omega_rad_s();
+  ex.headings_deg = grid.headings_deg();
+  ex.x.assign(grid.frequencies(),
+              std::vector<Eigen::VectorXcd>(grid.headings(), Eigen::VectorXcd::Zero(n)));
   const double rho_g = db.rho_kg_m3 * db.g_m_s2;
   for (const auto& r : rows) {
-    const std::size_t f = omega_index(periods, r.per), h = headings.index(r.beta);
-    const std::size_t key =
-        (f * nh + h) * static_cast<std::size_t>(n) + static_cast<std::size_t>(r.i);
-    if (seen[key])
-      throw core::InputError(where(t, *r.row), "one row per (PER, BETA, I)",
-                             "a second row for I = " + std::to_string(r.i + 1));
-    seen[key] = true;
+    const auto [f, h] = grid.claim(t, r);
     const double scale = rho_g * std::pow(db.ulen_m, excitation_power(r.i));
     ex.x[f][h](r.i) = scale * std::complex<double>(r.re, r.im);
   }

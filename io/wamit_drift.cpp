@@ -54,31 +54,17 @@ void read_mean_drift(const Table& t, engine::hydro::MeanDriftSource source,
   if (rows.empty())
     throw core::InputError(core::SourceLocation{t.path, 0, 0, ""},
                            "rows " + layout + " with BETA1 = BETA2 at a finite period", "none");
-  Axis periods, headings;
-  for (const auto& r : rows) {
-    periods.add(r.per);
-    headings.add(r.beta);
-  }
-  periods.finish();
-  headings.finish();
-
+  PeriodHeadingGrid grid(rows, n);
   engine::hydro::MeanDrift md;
   md.source = source;
   md.file = t.path;
-  md.omega_rad_s = omegas_of_periods(periods);
-  md.headings_deg = headings.values();
-  const std::size_t nf = periods.size(), nh = headings.size();
-  md.f.assign(nf, std::vector<Eigen::VectorXd>(nh, Eigen::VectorXd::Zero(n)));
-  std::vector<bool> seen(nf * nh * static_cast<std::size_t>(n), false);
+  md.omega_rad_s = grid.omega_rad_s();
+  md.headings_deg = grid.headings_deg();
+  md.f.assign(grid.frequencies(),
+              std::vector<Eigen::VectorXd>(grid.headings(), Eigen::VectorXd::Zero(n)));
   const double rho_g = db.rho_kg_m3 * db.g_m_s2;
   for (const auto& r : rows) {
-    const std::size_t f = omega_index(periods, r.per), h = headings.index(r.beta);
-    const std::size_t key =
-        (f * nh + h) * static_cast<std::size_t>(n) + static_cast<std::size_t>(r.i);
-    if (seen[key])
-      throw core::InputError(where(t, *r.row), "one row per (PER, BETA, I)",
-                             "a second row for I = " + std::to_string(r.i + 1));
-    seen[key] = true;
+    const auto [f, h] = grid.claim(t, r);
     md.f[f][h](r.i) = rho_g * std::pow(db.ulen_m, second_order_power(r.i)) * r.re;
   }
   if (bidirectional > 0)

@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "engine/core/errors.hpp"
@@ -102,6 +103,45 @@ std::vector<double> omegas_of_periods(const Axis& periods);
 inline std::size_t omega_index(const Axis& periods, double per) {
   return periods.size() - 1 - periods.index(per);
 }
+
+/// The (period, heading) grid of a first-order or mean-drift file whose rows carry `per`,
+/// `beta`, a 0-based mode `i` and their source `row`; claim() places a row on the grid and
+/// refuses a second row for the same (PER, BETA, I).
+class PeriodHeadingGrid {
+ public:
+  template <typename R>
+  PeriodHeadingGrid(const std::vector<R>& rows, int modes)
+      : modes_(static_cast<std::size_t>(modes)) {
+    for (const auto& r : rows) {
+      periods_.add(r.per);
+      headings_.add(r.beta);
+    }
+    periods_.finish();
+    headings_.finish();
+    seen_.assign(periods_.size() * headings_.size() * modes_, false);
+  }
+  std::size_t frequencies() const { return periods_.size(); }
+  std::size_t headings() const { return headings_.size(); }
+  std::vector<double> omega_rad_s() const { return omegas_of_periods(periods_); }
+  const std::vector<double>& headings_deg() const { return headings_.values(); }
+
+  /// (frequency index on the ascending-omega list, heading index) of a row.
+  template <typename R>
+  std::pair<std::size_t, std::size_t> claim(const Table& t, const R& r) {
+    const std::size_t f = omega_index(periods_, r.per), h = headings_.index(r.beta);
+    const std::size_t key = (f * headings_.size() + h) * modes_ + static_cast<std::size_t>(r.i);
+    if (seen_[key])
+      throw core::InputError(where(t, *r.row), "one row per (PER, BETA, I)",
+                             "a second row for I = " + std::to_string(r.i + 1));
+    seen_[key] = true;
+    return {f, h};
+  }
+
+ private:
+  Axis periods_, headings_;
+  std::size_t modes_;
+  std::vector<bool> seen_;
+};
 
 /// Readers, one per file. Each fills its part of `db` (body_count must be known for all but
 /// read_radiation, which sets it), re-dimensionalised with db.ulen_m, rho_kg_m3, g_m_s2.

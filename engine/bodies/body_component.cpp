@@ -31,7 +31,8 @@ BodyComponent::BodyComponent(const model::Body& body, const model::Environment& 
       restoring_(body.stiffness),
       linear_damping_(body.linear_damping),
       quadratic_damping_(body.quadratic_damping),
-      has_quadratic_damping_(!body.quadratic_damping.isZero()) {
+      has_quadratic_damping_(!body.quadratic_damping.isZero()),
+      fixed_(body.fixed_dofs) {
   if (body.hydrostatics == model::HydrostaticsSource::matrix) restoring_ += body.hydrostatic_matrix;
   for (const auto& l : body.loads) loads_.emplace_back(l, duration_s);
 }
@@ -53,14 +54,17 @@ void BodyComponent::add_inertia(const system::State& s, system::Assembly& out) c
   if (!out.with_tangent()) return;
   const core::Mat6 j = body_velocity_map(q, v).J;
   out.M.block<6, 6>(offset_, offset_) += j.transpose() * mass_body_ * j;
-  // Velocity terms (gyroscopic, Jdot qdot) and angle dependence: forward differences.
+  // Velocity terms (gyroscopic, Jdot qdot) and angle dependence: forward differences, only
+  // for the free coordinates (the solvers replace a fixed coordinate's column by the identity).
   for (int k = 0; k < 6; ++k) {
+    if (fixed_[static_cast<std::size_t>(k)]) continue;
     core::Vec6 vp = v;
     const double h = kFdStep * (1.0 + std::abs(v(k)));
     vp(k) += h;
     out.C.block<6, 1>(offset_, offset_ + k) += (inertial_force(mass_body_, q, vp, a) - f) / h;
   }
   for (int k = 3; k < 6; ++k) {
+    if (fixed_[static_cast<std::size_t>(k)]) continue;
     core::Vec6 qp = q;
     const double h = kFdStep * (1.0 + std::abs(q(k)));
     qp(k) += h;

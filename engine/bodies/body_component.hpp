@@ -9,6 +9,7 @@
 //   pitch and its behaviour at large angles come out of the kinematics;
 // - the applied loads of the case (global axes, at the reference point).
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -55,6 +56,7 @@ class BodyComponent : public system::Component {
   core::Mat6 linear_damping_;
   core::Mat6 quadratic_damping_;
   bool has_quadratic_damping_;
+  std::array<bool, 6> fixed_;  ///< the body's fixed DOFs: no tangent columns needed
   std::vector<loads::AppliedLoad> loads_;
 };
 

@@ -11,6 +11,7 @@
 #include "engine/bodies/kinematics.hpp"
 #include "engine/system/system.hpp"
 #include "tests/engine/case_text.hpp"
+#include "tests/engine/finite_difference.hpp"
 
 namespace fs = floatsweep;
 
@@ -40,23 +41,12 @@ analysis: {type: dynamic, duration: 10, time_step: 0.1}
 using fs::core::MatX;
 using fs::core::VecX;
 
-VecX residual(const fs::engine::system::System& sys, const VecX& q, const VecX& v, const VecX& a) {
-  fs::engine::system::Assembly out(sys.size());
-  out.reset(false);
-  sys.assemble({q, v, a, 3.0, 1.0, false}, out);
-  return out.residual;
-}
-
 double tangent_error(const fs::engine::system::System& sys, const VecX& q, const VecX& v,
-                     const VecX& a, int which, const MatX& analytic) {
-  const int n = sys.size();
+                     const VecX& a, fs::testing::Wrt wrt, const MatX& analytic) {
+  const MatX all = fs::testing::central_difference(sys, q, v, a, wrt);
   double worst = 0;
-  for (int k = 0; k < n; ++k) {
-    VecX p[3] = {q, v, a}, m[3] = {q, v, a};
-    const double h = 1e-6 * (1.0 + std::abs(p[which](k)));
-    p[which](k) += h;
-    m[which](k) -= h;
-    const VecX fd = (residual(sys, p[0], p[1], p[2]) - residual(sys, m[0], m[1], m[2])) / (2 * h);
+  for (int k = 0; k < sys.size(); ++k) {
+    const VecX fd = all.col(k);
     const double norm = analytic.col(k).norm();
     if (norm == 0) {  // a column without terms (a lambda's rate): noise against the whole
       worst = std::max(worst, fd.norm() / analytic.norm());
@@ -95,29 +85,20 @@ TEST(LinesSystemTangent, LineOnABodyMatchesFiniteDifferences) {
   fs::engine::system::Assembly out(n);
   out.reset(true);
   sys.assemble({q, v, a, 3.0, 1.0, false}, out);
-  const double e_m = tangent_error(sys, q, v, a, 2, out.M);
-  const double e_c = tangent_error(sys, q, v, a, 1, out.C);
+  const double e_m = tangent_error(sys, q, v, a, fs::testing::Wrt::a, out.M);
+  const double e_c = tangent_error(sys, q, v, a, fs::testing::Wrt::v, out.C);
   const VecX zero = VecX::Zero(n);
   out.reset(true);
   sys.assemble({q, zero, a, 3.0, 1.0, false}, out);
-  const double e_k = tangent_error(sys, q, zero, a, 0, out.K);
+  const double e_k = tangent_error(sys, q, zero, a, fs::testing::Wrt::q, out.K);
   // statics: the static part only
   out.reset(true);
   sys.assemble({q, zero, zero, 0.0, 0.0, true}, out);
-  auto static_residual = [&](const VecX& x) {
-    fs::engine::system::Assembly r(n);
-    r.reset(false);
-    sys.assemble({x, zero, zero, 0.0, 0.0, true}, r);
-    return r.residual;
-  };
+  const MatX fd_static = fs::testing::central_difference(sys, q, zero, zero, fs::testing::Wrt::q,
+                                                         /*statics=*/true);
   double e_ks = 0;
   for (int k = 0; k < n; ++k) {
-    VecX p = q, m = q;
-    const double h = 1e-6 * (1.0 + std::abs(q(k)));
-    p(k) += h;
-    m(k) -= h;
-    const VecX fd = (static_residual(p) - static_residual(m)) / (2 * h);
-    e_ks = std::max(e_ks, (fd - out.K.col(k)).norm() / out.K.col(k).norm());
+    e_ks = std::max(e_ks, (fd_static.col(k) - out.K.col(k)).norm() / out.K.col(k).norm());
   }
   std::printf("[tangent] line on a body: K %.2e (statics %.2e), C %.2e, M %.2e\n", e_k, e_ks, e_c,
               e_m);

@@ -5,6 +5,7 @@
 
 #include "engine/system/system.hpp"
 #include "tests/engine/case_text.hpp"
+#include "tests/engine/finite_difference.hpp"
 
 namespace fs = floatsweep;
 
@@ -42,27 +43,10 @@ analysis: {type: dynamic, duration: 10, time_step: 0.1}
 using fs::core::MatX;
 using fs::core::VecX;
 
-VecX residual(const fs::engine::system::System& sys, const VecX& q, const VecX& v, const VecX& a) {
-  fs::engine::system::Assembly out(sys.size());
-  out.reset(false);
-  sys.assemble({q, v, a, 3.0, 1.0, false}, out);
-  return out.residual;
-}
-
 // Relative error of an analytic tangent against central differences in one set of unknowns.
 double tangent_error(const fs::engine::system::System& sys, const VecX& q, const VecX& v,
-                     const VecX& a, int which, const MatX& analytic) {
-  const int n = sys.size();
-  MatX fd(n, n);
-  for (int k = 0; k < n; ++k) {
-    VecX x[3] = {q, v, a};
-    const double h = 1e-6 * (1.0 + std::abs(x[which](k)));
-    VecX p[3] = {q, v, a}, m[3] = {q, v, a};
-    p[which](k) += h;
-    m[which](k) -= h;
-    fd.col(k) = (residual(sys, p[0], p[1], p[2]) - residual(sys, m[0], m[1], m[2])) / (2 * h);
-  }
-  return (fd - analytic).norm() / analytic.norm();
+                     const VecX& a, fs::testing::Wrt wrt, const MatX& analytic) {
+  return (fs::testing::central_difference(sys, q, v, a, wrt) - analytic).norm() / analytic.norm();
 }
 
 TEST(Tangent, MatchesFiniteDifferencesOfTheResidual) {
@@ -78,13 +62,13 @@ TEST(Tangent, MatchesFiniteDifferencesOfTheResidual) {
   fs::engine::system::Assembly out(n);
   out.reset(true);
   sys.assemble({q, v, a, 3.0, 1.0, false}, out);
-  EXPECT_LT(tangent_error(sys, q, v, a, 2, out.M), 1e-7);
-  EXPECT_LT(tangent_error(sys, q, v, a, 1, out.C), 1e-5);
+  EXPECT_LT(tangent_error(sys, q, v, a, fs::testing::Wrt::a, out.M), 1e-7);
+  EXPECT_LT(tangent_error(sys, q, v, a, fs::testing::Wrt::v, out.C), 1e-5);
 
   const VecX zero = VecX::Zero(n);
   out.reset(true);
   sys.assemble({q, zero, a, 3.0, 1.0, false}, out);
-  EXPECT_LT(tangent_error(sys, q, zero, a, 0, out.K), 1e-5);
+  EXPECT_LT(tangent_error(sys, q, zero, a, fs::testing::Wrt::q, out.K), 1e-5);
 }
 
 }  // namespace
