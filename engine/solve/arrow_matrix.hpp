@@ -1,0 +1,60 @@
+#pragma once
+// The arrow structure of the coupled Newton matrix (theory-notes section 4): the bodies'
+// coordinates first, a dense block, then one banded block per line that couples to the
+// bodies only through its end connections and never to another line:
+//
+//     [ B    U_1  U_2 ... ]      B   : nb x nb (all bodies, dense)
+//     [ L_1  A_1          ]      A_k : n_k x n_k banded (line k)
+//     [ L_2       A_2     ]      L_k : n_k x nb (line rows, body columns)
+//     [ ...           ... ]      U_k : nb x n_k (body rows, line columns)
+//
+// Blocks follow each other without gaps: block k starts at offset_k = nb + sum_{j<k} n_j.
+
+#include <vector>
+
+#include "engine/core/types.hpp"
+#include "engine/solve/band_matrix.hpp"
+
+namespace floatsweep::engine::solve {
+
+struct ArrowBlock {
+  int offset = 0;              ///< first coordinate of the block in the whole system
+  BandMatrix band;             ///< A_k
+  core::MatX lower_coupling;   ///< L_k: n_k x nb
+  core::MatX upper_coupling;   ///< U_k: nb x n_k
+};
+
+/// Shape of one block: its size and band half-widths.
+struct ArrowBlockShape {
+  int size = 0;
+  int lower = 0;
+  int upper = 0;
+};
+
+class ArrowMatrix {
+ public:
+  ArrowMatrix() = default;
+  /// nb body coordinates, then the blocks in order; everything zero.
+  ArrowMatrix(int nb, const std::vector<ArrowBlockShape>& blocks);
+
+  int size() const { return size_; }
+  int body_size() const { return static_cast<int>(body.rows()); }
+
+  void set_zero();
+  /// this += c * other (same shape).
+  void add_scaled(double c, const ArrowMatrix& other);
+  /// A x.
+  core::VecX multiply(const core::VecX& x) const;
+  /// The whole matrix, dense (tests, and the dense fallback for small systems).
+  core::MatX to_dense() const;
+  /// The block holding coordinate i, or -1 for a body coordinate.
+  int block_of(int i) const;
+
+  core::MatX body;  ///< B: nb x nb
+  std::vector<ArrowBlock> blocks;
+
+ private:
+  int size_ = 0;
+};
+
+}  // namespace floatsweep::engine::solve

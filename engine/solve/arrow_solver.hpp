@@ -1,0 +1,49 @@
+#pragma once
+// Gauss elimination of the arrow-structured Newton matrix (arrow_matrix.hpp) by the Schur
+// complement on the bodies:
+//   1. factor every line block A_k by banded LU with partial pivoting (in parallel over the
+//      lines: they are independent);
+//   2. S = B - sum_k U_k A_k^-1 L_k (only the body columns a line actually touches);
+//   3. factor S (dense, nb x nb);
+//   solve: y_k = A_k^-1 r_k; x_b = S^-1 (r_b - sum_k U_k y_k); x_k = y_k - A_k^-1 L_k x_b.
+// Cost linear in the number of lines and in each line's length, against the cube of the
+// whole size for a dense LU. Rows and columns are first equilibrated by the square root of
+// the diagonal's magnitude (as the dense solver): a body mixes N/m with N m/rad.
+// Checked against SuiteSparse's UMFPACK (umfpack_solver.hpp) in tests/engine.
+
+#include <optional>
+#include <vector>
+
+#include "engine/core/types.hpp"
+#include "engine/solve/arrow_matrix.hpp"
+
+namespace floatsweep::engine::solve {
+
+class ArrowSolver {
+ public:
+  /// Factorises A with the rows and columns of `fixed` replaced by the identity. Returns the
+  /// index of a coordinate that makes A (numerically) singular, or nothing on success.
+  /// `threads` > 1 factors the line blocks in parallel (OpenMP).
+  std::optional<int> factor(const ArrowMatrix& a, const std::vector<bool>& fixed,
+                            int threads = 1);
+  /// Solves A x = b (fixed rows of b are ignored and their x is 0). Requires factor().
+  core::VecX solve(const core::VecX& b) const;
+
+ private:
+  // state of the factorisation: equilibration, the LU of each block with its pivots,
+  // A_k^-1 L_k, the LU of S
+  struct BlockFactor {
+    BandMatrix lu;
+    std::vector<int> pivots;
+    core::MatX inv_lower;     ///< A_k^-1 L_k (scaled), n_k x nb
+    std::vector<int> touched; ///< body columns where L_k is non-zero
+  };
+  int nb_ = 0, n_ = 0;
+  core::VecX scale_;
+  std::vector<bool> fixed_;
+  std::vector<ArrowBlock> shape_;  ///< offsets and couplings of the (scaled) blocks
+  std::vector<BlockFactor> factors_;
+  Eigen::PartialPivLU<core::MatX> schur_;
+};
+
+}  // namespace floatsweep::engine::solve
