@@ -10,7 +10,7 @@ namespace floatsweep::io::detail {
 
 namespace {
 
-void read_time_stepping(const YamlNode& a, model::Analysis& an) {
+void read_time_stepping(const YamlNode& a, model::Analysis& an, bool with_lines) {
   an.duration_s = a.required_positive("duration", "s");
   const YamlNode dt = a.at("time_step", "s");
   an.time_step_s = dt.as_positive("s");
@@ -40,6 +40,11 @@ void read_time_stepping(const YamlNode& a, model::Analysis& an) {
     }
     an.output_interval_s = n * an.time_step_s;
   }
+  // The stiff axial modes of lines, and their tension multipliers (algebraic unknowns, whose
+  // spurious step-to-step oscillation generalised-alpha damps by the factor rho_inf), ring
+  // undamped under the trapezoidal rule until Newton fails: lines get a little numerical
+  // damping unless the case asks otherwise (docs/theory.md section 8b).
+  if (with_lines) an.rho_infinity = model::kLineRhoInfinity;
   if (auto i = a.find("integrator")) {
     i->expect_map("a mapping {rho_infinity}");
     i->check_keys({"rho_infinity"});
@@ -79,7 +84,7 @@ model::Analysis read_analysis(const YamlNode& a, const model::Case& c) {
     for (const char* k : {"duration", "time_step", "ramp", "output_interval", "integrator"})
       a.forbid(k, "in a static analysis (it has no time)");
   } else {
-    read_time_stepping(a, an);
+    read_time_stepping(a, an, !c.lines.empty());
   }
   if (an.type == model::AnalysisType::decay) {
     read_decay(a, an, c);
@@ -94,10 +99,13 @@ model::Analysis read_analysis(const YamlNode& a, const model::Case& c) {
   an.wave_drift = static_cast<model::WaveDrift>(
       a.enum_or("wave_drift", {"none", "mean", "newman", "full_qtf"}, 0));
   if (auto n = a.find("newton")) {
-    n->expect_map("a mapping {tolerance, max_iterations}");
-    n->check_keys({"tolerance", "max_iterations"});
+    n->expect_map("a mapping {tolerance, max_iterations, reuse_tangent, solver}");
+    n->check_keys({"tolerance", "max_iterations", "reuse_tangent", "solver"});
     an.newton_tolerance = n->positive_or("tolerance", 1e-8, "relative residual");
     an.newton_max_iterations = static_cast<int>(n->integer_or("max_iterations", 25, 1));
+    an.newton_reuse_tangent = n->bool_or("reuse_tangent", true);
+    an.newton_solver =
+        static_cast<model::NewtonSolver>(n->enum_or("solver", {"arrow", "sparse_lu"}, 0));
   }
   return an;
 }

@@ -1,5 +1,6 @@
 // line_types, lines (ends and segments) and connections.
 
+#include <algorithm>
 #include <cmath>
 
 #include "io/case_reader_internal.hpp"
@@ -8,6 +9,10 @@
 namespace floatsweep::io::detail {
 
 namespace {
+
+// Strain a line type without an MBL may take between two fixed ends (-): well past any
+// working strain of chain, wire or polyester (a few per cent), below rubber.
+constexpr double kMaxStrainWithoutMbl = 0.10;
 
 std::vector<std::string> body_names(const model::Case& c) {
   std::vector<std::string> out;
@@ -112,14 +117,26 @@ model::Line read_line(const YamlNode& item, const model::Case& c, const std::str
     total_m += seg.length_m;
     line.segments.push_back(std::move(seg));
   }
-  // Two fixed ends: an unstretched line shorter than their distance cannot be set up.
+  // Two fixed ends: a taut line may be shorter than their distance (pretension), but not so
+  // short that it would have to stretch past its breaking strain MBL / EA (past
+  // kMaxStrainWithoutMbl where the type gives no MBL).
   const auto fixed = [](const model::LineEnd& e) { return e.kind != model::LineEndKind::body; };
   if (fixed(line.end_a) && fixed(line.end_b)) {
     const double d = (line.end_a.point_m - line.end_b.point_m).norm();
-    if (total_m < d * (1.0 - 1e-9))
-      segs.fail("total length >= " + format_number(d) +
-                    " m, the distance between its fixed ends (a line too short to reach its "
-                    "ends)",
+    double reach_m = 0.0;
+    bool all_mbl = true;
+    for (const auto& seg : line.segments) {
+      const auto& type = *std::find_if(c.line_types.begin(), c.line_types.end(),
+                                       [&](const auto& t) { return t.name == seg.type; });
+      all_mbl = all_mbl && type.mbl_n.has_value();
+      const double strain = type.mbl_n ? *type.mbl_n / type.ea_n : kMaxStrainWithoutMbl;
+      reach_m += seg.length_m * (1.0 + strain);
+    }
+    if (reach_m < d * (1.0 - 1e-9))
+      segs.fail("a line that reaches its fixed ends " + format_number(d) +
+                    " m apart without breaking (a line too short to reach its ends: " +
+                    format_number(total_m) + " m reaches " + format_number(reach_m) + " m at " +
+                    (all_mbl ? "its MBL" : "MBL, or 10 % strain where no mbl is given") + ")",
                 format_number(total_m) + " m");
   }
   return line;

@@ -15,14 +15,6 @@ engine::system::HydroLibrary load_hydro(const model::Case& c) {
 }
 
 engine::system::System build_case_system(const model::Case& c) {
-  if (!c.lines.empty() && c.analysis.type != model::AnalysisType::statics) {
-    // The line dynamics assemble (and their tangents are tested) but do not yet converge
-    // robustly nor run fast enough to offer: the product refuses them for now.
-    core::SourceLocation at = c.lines.front().where;
-    if (at.key_path.empty()) at.key_path = "lines";
-    throw core::InputError(at, "a feature this version of FloatSweep runs",
-                           "mooring lines in a decay or dynamic analysis (statics only so far)");
-  }
   return engine::system::build_system(c, load_hydro(c));
 }
 

@@ -66,6 +66,8 @@ RunOutcome run_case(const model::Case& c, const RunOptions& options) {
   engine::system::System sys = build_case_system(c);
   engine::analysis::StaticOptions sopt;
   sopt.tolerance = std::min(1e-10, c.analysis.newton_tolerance);
+  if (c.analysis.newton_solver == model::NewtonSolver::sparse_lu)
+    sopt.solver = engine::solve::SolverKind::sparse_lu;
   out.statics = engine::analysis::solve_statics(sys, sys.initial_q(), sopt);
   out.timing.statics_s = seconds_since(t0);
 
@@ -86,6 +88,9 @@ RunOutcome run_case(const model::Case& c, const RunOptions& options) {
     out.timing.integration_s = seconds_since(t1);
     out.timing.steps = td.steps;
     out.timing.newton_iterations = td.newton_iterations;
+    out.timing.factorisations = td.factorisations;
+    out.timing.assembly_s = td.assembly_s;
+    out.timing.solve_s = td.solve_s;
     dt_out =
         c.analysis.output_interval_s > 0.0 ? c.analysis.output_interval_s : c.analysis.time_step_s;
     if (td.failure) {

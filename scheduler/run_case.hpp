@@ -24,6 +24,9 @@ struct RunTiming {
   double post_s = 0.0;
   long steps = 0;
   long newton_iterations = 0;
+  long factorisations = 0;  ///< of the Newton matrix
+  double assembly_s = 0.0;  ///< part of integration_s spent assembling
+  double solve_s = 0.0;     ///< part of integration_s spent in the linear solver
 };
 
 struct RunOutcome {

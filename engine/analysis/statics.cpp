@@ -1,10 +1,11 @@
 #include "engine/analysis/statics.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
 #include "engine/core/errors.hpp"
-#include "engine/solve/dense_solver.hpp"
+#include "engine/solve/linear_solver.hpp"
 #include "engine/time/generalized_alpha.hpp"
 
 namespace floatsweep::engine::analysis {
@@ -35,15 +36,26 @@ StaticResult solve_statics(const system::System& sys, const core::VecX& q_start,
   StaticResult out;
   core::VecX q = q_start;
   std::vector<bool> held = sys.fixed();
-  Evaluation e{system::Assembly(sys.size())};
+  Evaluation e{sys.make_assembly()};
   evaluate(sys, q, held, true, e);
 
-  // Neutral coordinates: nothing restores them at the start.
-  const double kmax = e.assembly.K.cwiseAbs().maxCoeff();
-  for (int i = 0; i < sys.size(); ++i) {
+  // Neutral body coordinates: nothing restores them at the start (a line coordinate always
+  // has its element's terms).
+  const solve::ArrowMatrix& k = e.assembly.K;
+  double kmax = k.body.size() > 0 ? k.body.cwiseAbs().maxCoeff() : 0.0;
+  for (const auto& blk : k.blocks) {
+    if (blk.lower_coupling.size() == 0) continue;
+    kmax = std::max(
+        {kmax, blk.lower_coupling.cwiseAbs().maxCoeff(), blk.upper_coupling.cwiseAbs().maxCoeff()});
+  }
+  for (int i = 0; i < k.body_size(); ++i) {
     if (held[static_cast<std::size_t>(i)]) continue;
-    if (e.assembly.K.row(i).cwiseAbs().maxCoeff() <= kNeutralRow * kmax &&
-        e.assembly.K.col(i).cwiseAbs().maxCoeff() <= kNeutralRow * kmax) {
+    double row = std::max(k.body.row(i).cwiseAbs().maxCoeff(), k.body.col(i).cwiseAbs().maxCoeff());
+    for (const auto& blk : k.blocks) {
+      row = std::max({row, blk.lower_coupling.col(i).cwiseAbs().maxCoeff(),
+                      blk.upper_coupling.row(i).cwiseAbs().maxCoeff()});
+    }
+    if (row <= kNeutralRow * kmax) {
       if (std::abs(e.assembly.residual(i)) > options.tolerance * (e.assembly.scale(i) + 1.0)) {
         std::ostringstream d;
         d << "a mean load of " << -e.assembly.residual(i)
@@ -57,7 +69,7 @@ StaticResult solve_statics(const system::System& sys, const core::VecX& q_start,
   }
   evaluate(sys, q, held, true, e);
 
-  solve::DenseSolver solver;
+  solve::LinearSolver solver(options.solver);
   for (int it = 0; it < options.max_iterations; ++it) {
     if (e.residual <= options.tolerance) {
       out.q = q;

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/solve/linear_solver.hpp"
 #include "engine/system/system.hpp"
 
 namespace floatsweep::engine::analysis {
@@ -13,6 +14,7 @@ namespace floatsweep::engine::analysis {
 struct StaticOptions {
   double tolerance = 1e-10;  ///< scaled residual (see time/generalized_alpha.hpp)
   int max_iterations = 200;
+  solve::SolverKind solver = solve::SolverKind::arrow;
 };
 
 struct StaticResult {

@@ -19,6 +19,10 @@ TimeDomainResult run_time_domain(system::System& sys, const model::Analysis& ana
   opts.tolerance = analysis.newton_tolerance;
   opts.max_iterations = analysis.newton_max_iterations;
   opts.ramp_s = analysis.ramp_s;
+  opts.reuse_tangent = analysis.newton_reuse_tangent;
+  opts.solver = analysis.newton_solver == model::NewtonSolver::sparse_lu
+                    ? solve::SolverKind::sparse_lu
+                    : solve::SolverKind::arrow;
   if (analysis.interaction == model::Interaction::iteration) {
     // Exchanging the coupling forces converges linearly, not quadratically: allow for it.
     opts.partitioned = true;
@@ -45,6 +49,9 @@ TimeDomainResult run_time_domain(system::System& sys, const model::Analysis& ana
     out.failure = e;
   }
   out.newton_iterations = stepper.total_iterations();
+  out.factorisations = stepper.total_factorisations();
+  out.assembly_s = stepper.assembly_seconds();
+  out.solve_s = stepper.solve_seconds();
   if (progress) progress(s.t_s, analysis.duration_s);
   return out;
 }

@@ -41,23 +41,23 @@ void AddedMassCoupling::assemble(const system::State& s, system::Assembly& out) 
   const int offs[2] = {offset_a_, offset_b_};
   const core::Mat6 ja = body_velocity_map(q.head<6>(), v.head<6>()).J;
   const core::Mat6 jb = body_velocity_map(q.tail<6>(), v.tail<6>()).J;
-  out.M.block<6, 6>(offset_a_, offset_b_) += ja.transpose() * a_ab_ * jb;
-  out.M.block<6, 6>(offset_b_, offset_a_) += jb.transpose() * a_ab_.transpose() * ja;
+  out.M.body.block<6, 6>(offset_a_, offset_b_) += ja.transpose() * a_ab_ * jb;
+  out.M.body.block<6, 6>(offset_b_, offset_a_) += jb.transpose() * a_ab_.transpose() * ja;
   for (int k = 0; k < 12; ++k) {
     const int col = offs[k / 6] + k % 6;
     Vec12 vp = v;
     const double hv = kFdStep * (1.0 + std::abs(v(k)));
     vp(k) += hv;
     const Vec12 dfv = (forces(q, vp, a) - f) / hv;
-    out.C.block<6, 1>(offset_a_, col) += dfv.head<6>();
-    out.C.block<6, 1>(offset_b_, col) += dfv.tail<6>();
+    out.C.body.block<6, 1>(offset_a_, col) += dfv.head<6>();
+    out.C.body.block<6, 1>(offset_b_, col) += dfv.tail<6>();
     if (k % 6 < 3) continue;  // the forces depend on the angles only
     Vec12 qp = q;
     const double hq = kFdStep * (1.0 + std::abs(q(k)));
     qp(k) += hq;
     const Vec12 dfq = (forces(qp, v, a) - f) / hq;
-    out.K.block<6, 1>(offset_a_, col) += dfq.head<6>();
-    out.K.block<6, 1>(offset_b_, col) += dfq.tail<6>();
+    out.K.body.block<6, 1>(offset_a_, col) += dfq.head<6>();
+    out.K.body.block<6, 1>(offset_b_, col) += dfq.tail<6>();
   }
 }
 

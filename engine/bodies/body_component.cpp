@@ -53,7 +53,7 @@ void BodyComponent::add_inertia(const system::State& s, system::Assembly& out) c
   out.add_residual(offset_, f);
   if (!out.with_tangent()) return;
   const core::Mat6 j = body_velocity_map(q, v).J;
-  out.M.block<6, 6>(offset_, offset_) += j.transpose() * mass_body_ * j;
+  out.M.body.block<6, 6>(offset_, offset_) += j.transpose() * mass_body_ * j;
   // Velocity terms (gyroscopic, Jdot qdot) and angle dependence: forward differences, only
   // for the free coordinates (the solvers replace a fixed coordinate's column by the identity).
   for (int k = 0; k < 6; ++k) {
@@ -61,14 +61,14 @@ void BodyComponent::add_inertia(const system::State& s, system::Assembly& out) c
     core::Vec6 vp = v;
     const double h = kFdStep * (1.0 + std::abs(v(k)));
     vp(k) += h;
-    out.C.block<6, 1>(offset_, offset_ + k) += (inertial_force(mass_body_, q, vp, a) - f) / h;
+    out.C.body.block<6, 1>(offset_, offset_ + k) += (inertial_force(mass_body_, q, vp, a) - f) / h;
   }
   for (int k = 3; k < 6; ++k) {
     if (fixed_[static_cast<std::size_t>(k)]) continue;
     core::Vec6 qp = q;
     const double h = kFdStep * (1.0 + std::abs(q(k)));
     qp(k) += h;
-    out.K.block<6, 1>(offset_, offset_ + k) += (inertial_force(mass_body_, qp, v, a) - f) / h;
+    out.K.body.block<6, 1>(offset_, offset_ + k) += (inertial_force(mass_body_, qp, v, a) - f) / h;
   }
 }
 
@@ -84,7 +84,7 @@ void BodyComponent::add_damping(const system::State& s, system::Assembly& out) c
     df_dnu += quadratic_damping_ * (2.0 * abs_nu).asDiagonal();
   }
   out.add_residual(offset_, j.transpose() * f_body);
-  if (out.with_tangent()) out.C.block<6, 6>(offset_, offset_) += j.transpose() * df_dnu * j;
+  if (out.with_tangent()) out.C.body.block<6, 6>(offset_, offset_) += j.transpose() * df_dnu * j;
 }
 
 void BodyComponent::add_restoring(const system::State& s, system::Assembly& out) const {
@@ -101,7 +101,7 @@ void BodyComponent::add_restoring(const system::State& s, system::Assembly& out)
   buoyancy(2) = -buoyancy_n_;
   out.add_residual(offset_, buoyancy);
   if (out.with_tangent()) {
-    out.K.block<6, 6>(offset_, offset_) += restoring_ - point_hessian(pose, cog_m_, weight);
+    out.K.body.block<6, 6>(offset_, offset_) += restoring_ - point_hessian(pose, cog_m_, weight);
   }
 }
 

@@ -77,13 +77,13 @@ void Spring::assemble(const system::State& s, system::Assembly& out) const {
       if (!ends[j]->offset) continue;
       // d(sign_i G_i^T F)/dq_j = sign_i G_i^T dF/dd sign_j G_j (+ geometric term when i == j)
       const double sij = sign[i] * sign[j];
-      out.K.block<6, 6>(*ends[i]->offset, *ends[j]->offset) +=
+      out.K.body.block<6, 6>(*ends[i]->offset, *ends[j]->offset) +=
           sij * kin[i]->g.transpose() * df_dd * kin[j]->g;
-      out.C.block<6, 6>(*ends[i]->offset, *ends[j]->offset) +=
+      out.C.body.block<6, 6>(*ends[i]->offset, *ends[j]->offset) +=
           sij * kin[i]->g.transpose() * df_dw * kin[j]->g;
     }
     const bodies::Pose pose = bodies::make_pose(s.q.segment<6>(*ends[i]->offset));
-    out.K.block<6, 6>(*ends[i]->offset, *ends[i]->offset) +=
+    out.K.body.block<6, 6>(*ends[i]->offset, *ends[i]->offset) +=
         sign[i] * bodies::point_hessian(pose, ends[i]->point_m, f);
   }
 }

@@ -109,14 +109,14 @@ void HullLoadComponent::assemble(const system::State& s, system::Assembly& out) 
       core::Vec6 vp = v;
       const double h = kFdStep * (1.0 + std::abs(v(k)));
       vp(k) += h;
-      out.C.block<6, 1>(offset_, offset_ + k) -=
+      out.C.body.block<6, 1>(offset_, offset_ + k) -=
           (generalised_load(q, vp, s.t_s, s.ramp, false) - f) / h;
     }
     if (k >= 3) {
       core::Vec6 qp = q;
       const double h = kFdStep * (1.0 + std::abs(q(k)));
       qp(k) += h;
-      out.K.block<6, 1>(offset_, offset_ + k) -=
+      out.K.body.block<6, 1>(offset_, offset_ + k) -=
           (generalised_load(qp, v, s.t_s, s.ramp, s.statics) - f) / h;
     }
   }

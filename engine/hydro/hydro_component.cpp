@@ -134,10 +134,10 @@ void HydroSetComponent::assemble(const system::State& s, system::Assembly& out) 
     for (std::size_t b = 0; b < nb; ++b) {
       const Eigen::Index ra = static_cast<Eigen::Index>(6 * a),
                          rb = static_cast<Eigen::Index>(6 * b);
-      out.M.block<6, 6>(links_[a].offset, links_[b].offset) +=
+      out.M.body.block<6, 6>(links_[a].offset, links_[b].offset) +=
           j[a].transpose() * a_inf_.block<6, 6>(ra, rb) * j[b];
       if (memory_) {
-        out.C.block<6, 6>(links_[a].offset, links_[b].offset) +=
+        out.C.body.block<6, 6>(links_[a].offset, links_[b].offset) +=
             j[a].transpose() * memory_->tangent().block<6, 6>(ra, rb) * j[b];
       }
     }

@@ -6,6 +6,8 @@
 #include <stdexcept>
 
 #include "engine/bodies/kinematics.hpp"
+#include "engine/lines/rod_residual.hpp"
+#include "engine/loads/applied_load.hpp"
 
 namespace floatsweep::engine::lines {
 namespace {
@@ -48,6 +50,7 @@ LineComponent::LineComponent(std::string name, std::vector<LineSegmentSpec> segm
       segment_.push_back(static_cast<int>(k));
     }
     total_length_ += seg.length_m;
+    shapes_.emplace_back(seg.length_m / seg.elements);
   }
   LineStaticsProblem p;
   p.name = name_;
@@ -127,7 +130,8 @@ LineComponent::Target LineComponent::target(const LineEndTarget& e, const core::
 void LineComponent::assemble_end(const LineEndTarget& e, const core::Vec3& r_ref, int node,
                                  double k, const system::State& s, system::Assembly& out) const {
   const Target t = target(e, r_ref, s.q, s.t_s, s.ramp, s.statics);
-  const int row = offset_ + 8 * node;                        // x at row, y at row + 2, z at row + 4
+  const int local = 8 * node;  // x at local, y at local + 2, z at local + 4
+  const int row = offset_ + local;
   const core::Vec3 r(s.q(row), s.q(row + 2), s.q(row + 4));  // relative to r_ref
   // f: the spring's pull on the attachment; the node gets -f, hence the residual +f
   const core::Vec3 f = k * (r - t.r);
@@ -137,15 +141,26 @@ void LineComponent::assemble_end(const LineEndTarget& e, const core::Vec3& r_ref
   }
   if (t.on_body) out.add_residual(*e.body_offset, -t.g.transpose() * f);
   if (!out.with_tangent()) return;
-  for (int i = 0; i < 3; ++i) out.K(row + 2 * i, row + 2 * i) += k;
+  solve::ArrowBlock& blk = out.K.blocks[static_cast<std::size_t>(block_index(out))];
+  for (int i = 0; i < 3; ++i) blk.band(local + 2 * i, local + 2 * i) += k;
   if (!t.on_body) return;
   const int b = *e.body_offset;
   for (int i = 0; i < 3; ++i) {
-    out.K.block<1, 6>(row + 2 * i, b) -= k * t.g.row(i);
-    out.K.block<6, 1>(b, row + 2 * i) -= k * t.g.row(i).transpose();
+    blk.lower_coupling.block<1, 6>(local + 2 * i, b) -= k * t.g.row(i);
+    blk.upper_coupling.block<6, 1>(b, local + 2 * i) -= k * t.g.row(i).transpose();
   }
   const bodies::Pose pose = bodies::make_pose(s.q.segment<6>(b));
-  out.K.block<6, 6>(b, b) += k * t.g.transpose() * t.g - bodies::point_hessian(pose, e.point_m, f);
+  out.K.body.block<6, 6>(b, b) +=
+      k * t.g.transpose() * t.g - bodies::point_hessian(pose, e.point_m, f);
+}
+
+int LineComponent::block_index(const system::Assembly& out) const {
+  const int k = out.K.block_of(offset_);
+  if (k < 0 || out.K.blocks[static_cast<std::size_t>(k)].offset != offset_ ||
+      out.K.blocks[static_cast<std::size_t>(k)].band.size() != n_) {
+    throw std::logic_error("line " + name_ + ": the assembly has no block of this line's shape");
+  }
+  return k;
 }
 
 void LineComponent::assemble(const system::State& s, system::Assembly& out) const {
@@ -154,28 +169,52 @@ void LineComponent::assemble(const system::State& s, system::Assembly& out) cons
   const core::VecX udd = s.statics ? core::VecX::Zero(n_) : internal_rate(s.a);
   // system row/column factor of local unknown k: T_ref for lambda, 1 otherwise
   auto factor = [&](int k) { return is_lambda(k) ? t_ref_ : 1.0; };
+  const std::size_t blk = out.with_tangent() ? static_cast<std::size_t>(block_index(out)) : 0;
+  // In statics the current drags the line at rest: the element's dynamic terms with zero
+  // rates are exactly that drag (and its tangent through the line's direction).
+  const bool static_current = s.statics && !current_.empty();
+  const bool dynamic_terms = !s.statics || static_current;
+  const bool step_water = !s.statics && fluid_.size() == static_cast<std::size_t>(elements());
+  FluidAtGauss still;
   for (int e = 0; e < elements(); ++e) {
     ElementState st;
     st.u = u.segment<kElementDofs>(8 * e);
     st.u_dot = ud.segment<kElementDofs>(8 * e);
     st.u_ddot = udd.segment<kElementDofs>(8 * e);
-    const ElementOutput el = rod_element(length_[static_cast<std::size_t>(e)],
-                                         segments_[static_cast<std::size_t>(segment_[e])].rod,
-                                         seabed_, st, nullptr, !s.statics);
-    const int base = offset_ + 8 * e;
+    const auto seg = static_cast<std::size_t>(segment_[e]);
+    const FluidAtGauss* fluid = nullptr;
+    if (step_water) fluid = &fluid_[static_cast<std::size_t>(e)];
+    if (static_current) {
+      const auto at = gauss_positions(length_[static_cast<std::size_t>(e)], st.u);
+      for (int g = 0; g < kGaussPoints; ++g) still.velocity[g] = current_.velocity(at[g].z());
+      fluid = &still;
+    }
+    const int local = 8 * e;
+    if (!out.with_tangent()) {
+      ElementVector r =
+          rod_element_residual(shapes_[seg], segments_[seg].rod, seabed_, st, fluid, dynamic_terms);
+      for (int i = 0; i < kElementDofs; ++i) r(i) *= factor(local + i);
+      out.add_residual(offset_ + local, r);
+      continue;
+    }
+    const ElementOutput el = rod_element(length_[static_cast<std::size_t>(e)], segments_[seg].rod,
+                                         seabed_, st, fluid, dynamic_terms);
     ElementVector r = el.residual_static;
-    if (!s.statics) r += el.residual_dynamic;
-    for (int i = 0; i < kElementDofs; ++i) r(i) *= factor(8 * e + i);
-    out.add_residual(base, r);
-    if (!out.with_tangent()) continue;
+    if (dynamic_terms) r += el.residual_dynamic;
+    for (int i = 0; i < kElementDofs; ++i) r(i) *= factor(local + i);
+    out.add_residual(offset_ + local, r);
+    solve::BandMatrix& k = out.K.blocks[blk].band;
+    solve::BandMatrix& c = out.C.blocks[blk].band;
+    solve::BandMatrix& m = out.M.blocks[blk].band;
     for (int j = 0; j < kElementDofs; ++j) {
       for (int i = 0; i < kElementDofs; ++i) {
-        const double f = factor(8 * e + i) * factor(8 * e + j);
-        out.K(base + i, base + j) += f * el.stiffness_static(i, j);
+        const double f = factor(local + i) * factor(local + j);
+        k(local + i, local + j) += f * el.stiffness_static(i, j);
+        if (!dynamic_terms) continue;
+        k(local + i, local + j) += f * el.stiffness_dynamic(i, j);
         if (s.statics) continue;
-        out.K(base + i, base + j) += f * el.stiffness_dynamic(i, j);
-        out.C(base + i, base + j) += f * el.damping(i, j);
-        out.M(base + i, base + j) += f * el.mass(i, j);
+        c(local + i, local + j) += f * el.damping(i, j);
+        m(local + i, local + j) += f * el.mass(i, j);
       }
     }
   }
@@ -189,6 +228,53 @@ void LineComponent::assemble(const system::State& s, system::Assembly& out) cons
   }
   assemble_end(end_a_, ref_a_, 0, k_a_, s, out);
   assemble_end(end_b_, ref_b_, elements(), k_b_, s, out);
+}
+
+void LineComponent::set_water(environment::CurrentProfile current,
+                              std::shared_ptr<const environment::WaveField> waves, double ramp_s) {
+  current_ = std::move(current);
+  waves_ = std::move(waves);
+  ramp_s_ = ramp_s;
+}
+
+void LineComponent::store_gauss_positions(const core::VecX& q) {
+  if (!has_water()) return;
+  const core::VecX u = internal(q);
+  gauss_at_.resize(static_cast<std::size_t>(elements()));
+  for (int e = 0; e < elements(); ++e) {
+    gauss_at_[static_cast<std::size_t>(e)] =
+        gauss_positions(length_[static_cast<std::size_t>(e)], u.segment<kElementDofs>(8 * e));
+  }
+}
+
+void LineComponent::start(double /*t_s*/, const core::VecX& q, const core::VecX& /*v*/) {
+  store_gauss_positions(q);
+}
+
+void LineComponent::end_step(double /*t_s*/, const core::VecX& q, const core::VecX& /*v*/) {
+  store_gauss_positions(q);
+}
+
+void LineComponent::begin_step(double t_n_s, double h_s, double alpha_f) {
+  if (!has_water() || gauss_at_.size() != static_cast<std::size_t>(elements())) return;
+  const double t = t_n_s + (1.0 - alpha_f) * h_s;
+  const double ramp = loads::ramp_factor(t, ramp_s_);
+  const bool waves = waves_ && !waves_->calm() && ramp > 0.0;
+  fluid_.resize(static_cast<std::size_t>(elements()));
+  for (std::size_t e = 0; e < fluid_.size(); ++e) {
+    for (int g = 0; g < kGaussPoints; ++g) {
+      const Vec3& p = gauss_at_[e][g];
+      Vec3 vel = current_.empty() ? Vec3::Zero() : current_.velocity(p.z());
+      Vec3 acc = Vec3::Zero();
+      if (waves) {
+        const auto k = waves_->kinematics(p.x(), p.y(), p.z(), t);
+        vel += ramp * k.velocity;
+        acc = ramp * k.acceleration;
+      }
+      fluid_[e].velocity[g] = vel;
+      fluid_[e].acceleration[g] = acc;
+    }
+  }
 }
 
 double LineComponent::tension_a(const core::VecX& q) const {

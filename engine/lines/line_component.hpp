@@ -22,15 +22,22 @@
 // point r_p = x_b + R p, whose spring force k (r_node - r_p) acts on the body (exact tangents
 // through bodies::point_jacobian / point_hessian).
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "engine/environment/current_profile.hpp"
+#include "engine/environment/wave_kinematics.hpp"
 #include "engine/lines/line_statics.hpp"
+#include "engine/lines/rod_residual.hpp"
 #include "engine/model/model.hpp"
 #include "engine/system/assembly.hpp"
 
 namespace floatsweep::engine::lines {
+
+/// Half-bandwidth of a line's Newton block: an element couples 15 consecutive unknowns.
+inline constexpr int kLineHalfBandwidth = kElementDofs - 1;
 
 /// Penalty stiffness of an end, relative to EA / L_e of the end element (-).
 inline constexpr double kEndStiffnessFactor = 1e3;
@@ -55,6 +62,18 @@ class LineComponent : public system::Component {
 
   const std::string& name() const override { return name_; }
   void assemble(const system::State& s, system::Assembly& out) const override;
+
+  /// The water around the line: the current (statics and dynamics) and the waves (dynamics,
+  /// ramped in like the loads). Their kinematics are evaluated once per time step, at the
+  /// Gauss points where the line was at the start of the step and at the step's residual
+  /// time t_n + (1 - alpha_f) h (docs/line-model.md): the line moves a tiny fraction of a
+  /// wave length in one step, and a Newton iteration then costs no wave sum. In statics the
+  /// current acts at the Gauss points' actual positions.
+  void set_water(environment::CurrentProfile current,
+                 std::shared_ptr<const environment::WaveField> waves, double ramp_s);
+  void start(double t_s, const core::VecX& q, const core::VecX& v) override;
+  void begin_step(double t_n_s, double h_s, double alpha_f) override;
+  void end_step(double t_s, const core::VecX& q, const core::VecX& v) override;
 
   int offset() const { return offset_; }
   int unknowns() const { return n_; }
@@ -87,6 +106,8 @@ class LineComponent : public system::Component {
   core::VecX internal(const core::VecX& x) const;
   /// The same for rates (no end offsets).
   core::VecX internal_rate(const core::VecX& x) const;
+  /// This line's block in the assembly's arrow matrices (checked).
+  int block_index(const system::Assembly& out) const;
   void assemble_end(const LineEndTarget& e, const core::Vec3& r_ref, int node, double k,
                     const system::State& s, system::Assembly& out) const;
 
@@ -95,13 +116,22 @@ class LineComponent : public system::Component {
   SeabedContact seabed_;
   LineEndTarget end_a_, end_b_;
   int offset_ = 0, n_ = 0;
-  std::vector<double> length_;  ///< per element, m
-  std::vector<int> segment_;    ///< per element
+  std::vector<double> length_;         ///< per element, m
+  std::vector<int> segment_;           ///< per element
+  std::vector<ElementShapes> shapes_;  ///< per segment
   double mean_element_ = 0.0, total_length_ = 0.0;
   double t_ref_ = 1.0;
   double k_a_ = 0.0, k_b_ = 0.0;  ///< end penalty stiffnesses, N/m
   core::Vec3 ref_a_, ref_b_;      ///< r_ref of the ends (global, m)
   core::VecX x0_;
+  // the water (set_water) and its kinematics at the Gauss points for the current step
+  environment::CurrentProfile current_;
+  std::shared_ptr<const environment::WaveField> waves_;
+  double ramp_s_ = 0.0;
+  std::vector<std::array<Vec3, kGaussPoints>> gauss_at_;  ///< per element, start of the step
+  std::vector<FluidAtGauss> fluid_;                       ///< per element, this step
+  bool has_water() const { return !current_.empty() || (waves_ && !waves_->calm()); }
+  void store_gauss_positions(const core::VecX& q);
 };
 
 }  // namespace floatsweep::engine::lines

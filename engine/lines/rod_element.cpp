@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "engine/lines/rod_residual.hpp"
+
 namespace floatsweep::engine::lines {
 
 namespace {
@@ -86,6 +88,13 @@ std::vector<std::pair<double, double>> contact_intervals(double length_m, const 
   const double c[4] = {-depth_m - z1, -t1, -(3 * (z2 - z1) - 2 * t1 - t2),
                        -(2 * (z1 - z2) + t1 + t2)};
   auto pen = [&](double x) { return c[0] + x * (c[1] + x * (c[2] + x * c[3])); };
+  // The cubic lies inside the hull of its Bezier control heights: an element clear of the
+  // floor (most of a line), or wholly below it, needs no root finding.
+  const double bz[4] = {z1, z1 + t1 / 3, z2 - t2 / 3, z2};
+  const double lo_z = std::min(std::min(bz[0], bz[1]), std::min(bz[2], bz[3]));
+  const double hi_z = std::max(std::max(bz[0], bz[1]), std::max(bz[2], bz[3]));
+  if (lo_z >= -depth_m) return {};
+  if (hi_z < -depth_m) return {{0.0, 1.0}};
   // split [0, 1] at the stationary points (roots of 3 c3 x^2 + 2 c2 x + c1): pen is monotone
   // on each piece, so each holds at most one root, found by bisection
   std::vector<double> cuts = {0.0};
@@ -178,14 +187,55 @@ std::array<Vec3, kGaussPoints> gauss_positions(double length_m, const ElementVec
   return out;
 }
 
+void add_seabed(double length_m, const RodProperties& rod, const SeabedContact& seabed,
+                const ElementState& state, bool dynamics, ElementOutput* out,
+                ElementVector* residual) {
+  // Exact integration over the parts of the element below the floor plane. The penetration
+  // is a cubic in xi, the foundation force times A_l of degree 6: Gauss on each sub-interval
+  // integrates it exactly, kink at the touchdown included. The moving interval ends add
+  // nothing to the tangent since the penetration is zero there.
+  const double L = length_m;
+  const double kd = seabed.stiffness_pa_per_m * rod.diameter_m;  // N/m per m
+  const double cd = seabed.damping_pa_s_per_m * rod.diameter_m;  // N s/m per m
+  // z's Hermite unknowns (element indices of z1, z1', z2, z2')
+  constexpr int kZ[4] = {position_index(2, 0), position_index(2, 1), position_index(2, 2),
+                         position_index(2, 3)};
+  for (const auto& [x0, x1] : contact_intervals(L, state.u, seabed.depth_m)) {
+    for (int g = 0; g < kGaussPoints; ++g) {
+      const double xi = x0 + (x1 - x0) * rule().xi[g];
+      const double wl = rule().w[g] * (x1 - x0) * L;
+      const double x2 = xi * xi, x3 = x2 * xi;
+      const double a[4] = {1 - 3 * x2 + 2 * x3, L * (xi - 2 * x2 + x3), 3 * x2 - 2 * x3,
+                           L * (x3 - x2)};
+      double z = 0.0, z_t = 0.0;
+      for (int l = 0; l < 4; ++l) {
+        z += a[l] * state.u(kZ[l]);
+        z_t += a[l] * state.u_dot(kZ[l]);
+      }
+      const double delta = -seabed.depth_m - z;
+      // the residual's factor on A_l (internal minus external): -k delta, + c z_t
+      const double f_static = -wl * kd * delta;
+      const double f_dynamic = dynamics ? wl * cd * z_t : 0.0;
+      for (int l = 0; l < 4; ++l) {
+        if (residual) (*residual)(kZ[l]) += (f_static + f_dynamic) * a[l];
+        if (!out) continue;
+        out->residual_static(kZ[l]) += f_static * a[l];
+        if (dynamics) out->residual_dynamic(kZ[l]) += f_dynamic * a[l];
+        for (int k = 0; k < 4; ++k) {
+          out->stiffness_static(kZ[l], kZ[k]) += wl * kd * a[l] * a[k];
+          if (dynamics) out->damping(kZ[l], kZ[k]) += wl * cd * a[l] * a[k];
+        }
+      }
+    }
+  }
+}
+
 ElementOutput rod_element(double length_m, const RodProperties& rod, const SeabedContact& seabed,
                           const ElementState& state, const FluidAtGauss* fluid, bool dynamics) {
   if (seabed.friction != 0.0)
     throw std::invalid_argument("rod element: sea-floor friction is not implemented (must be 0)");
   const double L = length_m, ea = rod.ea_n, d = rod.diameter_m, rho_w = rod.water_density_kg_m3;
   const double area = std::numbers::pi * d * d / 4;
-  const double kd = seabed.enabled ? seabed.stiffness_pa_per_m * d : 0.0;  // N/m per m
-  const double cd = seabed.enabled ? seabed.damping_pa_s_per_m * d : 0.0;  // N s/m per m
   const double c_n = 0.5 * rho_w * d * rod.cd_normal;
   const double c_t = 0.5 * rho_w * std::numbers::pi * d * rod.cd_tangential;
   const Mat3 I = Mat3::Identity();
@@ -199,31 +249,77 @@ ElementOutput rod_element(double length_m, const RodProperties& rod, const Seabe
   out.damping.setZero();
   out.mass.setZero();
 
+  // Every term is a 3 x 3 (or 3-vector) coefficient times products of the 4 Hermite values
+  // of each component: the loops below touch only those entries (not 3 x 15 shape matrices).
+  const ElementShapes shapes(L);
+  auto pos = [](int i, int l) { return position_index(i, l); };
+  // out(pos(i, l), pos(j, k)) += X_ij alpha_l beta_k
+  auto add_block = [&](ElementMatrix& m, const Mat3& x, const std::array<double, 4>& alpha,
+                       const std::array<double, 4>& beta) {
+    for (int j = 0; j < 3; ++j)
+      for (int k = 0; k < 4; ++k)
+        for (int i = 0; i < 3; ++i) {
+          const double xb = x(i, j) * beta[k];
+          for (int l = 0; l < 4; ++l) m(pos(i, l), pos(j, k)) += xb * alpha[l];
+        }
+  };
+  // the same for X = c I
+  auto add_diagonal = [&](ElementMatrix& m, double c, const std::array<double, 4>& alpha,
+                          const std::array<double, 4>& beta) {
+    for (int k = 0; k < 4; ++k)
+      for (int l = 0; l < 4; ++l) {
+        const double v = c * alpha[l] * beta[k];
+        for (int i = 0; i < 3; ++i) m(pos(i, l), pos(i, k)) += v;
+      }
+  };
+  // residual(pos(i, l)) += f_i alpha_l
+  auto add_force = [&](ElementVector& r, const Vec3& f, const std::array<double, 4>& alpha) {
+    for (int i = 0; i < 3; ++i)
+      for (int l = 0; l < 4; ++l) r(pos(i, l)) += f(i) * alpha[l];
+  };
+  auto field = [&](const std::array<double, 4>& alpha, const ElementVector& x) {
+    Vec3 v;
+    for (int i = 0; i < 3; ++i)
+      v(i) = alpha[0] * x(pos(i, 0)) + alpha[1] * x(pos(i, 1)) + alpha[2] * x(pos(i, 2)) +
+             alpha[3] * x(pos(i, 3));
+    return v;
+  };
+
   for (int g = 0; g < kGaussPoints; ++g) {
-    const ShapeAt sh = shape_at(L, rule().xi[g]);
-    const double wl = rule().w[g] * L;  // ds of this point
-    const Vec3 r1 = sh.n1 * state.u, r2 = sh.n2 * state.u;
-    const double lam = sh.p.dot(state.u);
+    const auto &A = shapes.a[g], &A1 = shapes.a1[g], &A2 = shapes.a2[g];
+    const auto& P = shapes.p[g];
+    const double wl = shapes.wl[g];  // ds of this point
+    const Vec3 r1 = field(A1, state.u), r2 = field(A2, state.u);
+    const double lam = P[0] * state.u(6) + P[1] * state.u(7) + P[2] * state.u(14);
     const double stretch = std::max(r1.norm(), kTinyStretch);
     const Vec3 tau = r1 / stretch;
 
     // ---- static: bending, axial (lambda r'), weight; the constraint
-    const Vec3 q = -rod.wet_weight_n_m * ez;
-    out.residual_static.noalias() += wl * (rod.ei_n_m2 * sh.n2.transpose() * r2 +
-                                           lam * sh.n1.transpose() * r1 - sh.n.transpose() * q);
-    out.residual_static.noalias() += wl * (stretch * (1 - lam / ea) - 1) * sh.p;
+    add_force(out.residual_static, wl * rod.ei_n_m2 * r2, A2);
+    add_force(out.residual_static, wl * lam * r1, A1);
+    add_force(out.residual_static, wl * rod.wet_weight_n_m * ez, A);
+    const double gv = wl * (stretch * (1 - lam / ea) - 1);
+    for (int m = 0; m < 3; ++m) out.residual_static(lambda_index(m)) += gv * P[m];
 
     ElementMatrix& ks = out.stiffness_static;
-    ks.noalias() +=
-        wl * (rod.ei_n_m2 * sh.n2.transpose() * sh.n2 + lam * sh.n1.transpose() * sh.n1);
-    ks.noalias() += wl * (sh.n1.transpose() * r1) * sh.p.transpose();        // dR/dlambda
-    ks.noalias() += wl * (1 - lam / ea) * sh.p * (tau.transpose() * sh.n1);  // dG/dU
-    ks.noalias() -= wl * (stretch / ea) * sh.p * sh.p.transpose();           // dG/dlambda
+    add_diagonal(ks, wl * rod.ei_n_m2, A2, A2);
+    add_diagonal(ks, wl * lam, A1, A1);
+    const double cg = wl * (1 - lam / ea);
+    for (int m = 0; m < 3; ++m) {
+      for (int i = 0; i < 3; ++i) {
+        for (int l = 0; l < 4; ++l) {
+          ks(pos(i, l), lambda_index(m)) += wl * r1(i) * A1[l] * P[m];   // dR/dlambda
+          ks(lambda_index(m), pos(i, l)) += cg * P[m] * tau(i) * A1[l];  // dG/dU
+        }
+      }
+      for (int n = 0; n < 3; ++n)
+        ks(lambda_index(m), lambda_index(n)) -= wl * (stretch / ea) * P[m] * P[n];  // dG/dlambda
+    }
 
     if (!dynamics) continue;
 
     // ---- dynamic: inertia with added mass, fluid inertia, drag
-    const Vec3 r_t = sh.n * state.u_dot, r_tt = sh.n * state.u_ddot;
+    const Vec3 r_t = field(A, state.u_dot), r_tt = field(A, state.u_ddot);
     const Vec3 uf = fluid ? fluid->velocity[g] : Vec3::Zero();
     const Vec3 af = fluid ? fluid->acceleration[g] : Vec3::Zero();
     const Mat3 tt = tau * tau.transpose();
@@ -236,13 +332,13 @@ ElementOutput rod_element(double length_m, const RodProperties& rod, const Seabe
     Vec3 qd =
         rho_w * area * ((1 + rod.ca_normal) * (nn * af) + (1 + rod.ca_tangential) * (tt * af));
     qd += c_n * v_n.norm() * v_n + c_t * std::abs(vt) * vt * tau;
-    out.residual_dynamic.noalias() += wl * sh.n.transpose() * (m * r_tt - qd);
+    add_force(out.residual_dynamic, wl * (m * r_tt - qd), A);
 
-    out.mass.noalias() += wl * sh.n.transpose() * m * sh.n;
+    add_block(out.mass, wl * m, A, A);
     // dq/dv for v = u - r_t, so dR/dr_t = +dq/dv
     const Mat3 dn = quadratic_drag_jacobian(c_n, v_n);
     const Mat3 dq_dv = dn * nn + 2 * c_t * std::abs(vt) * tt;
-    out.damping.noalias() += wl * sh.n.transpose() * dq_dv * sh.n;
+    add_block(out.damping, wl * dq_dv, A, A);
 
     // Dependence on the direction tau(r'): d tau / d r' = N / |r'|.
     const Mat3 dtau = nn / stretch;
@@ -252,29 +348,10 @@ ElementOutput rod_element(double length_m, const RodProperties& rod, const Seabe
     dres_dtau -= rho_w * area * (rod.ca_tangential - rod.ca_normal) * d_ttb(af);
     dres_dtau -= dn * (-d_ttb(v));  // v_n = v - tau (tau . v)
     dres_dtau -= c_t * std::abs(vt) * (vt * I + 2 * tau * v.transpose());  // |vt| vt tau
-    out.stiffness_dynamic.noalias() += wl * sh.n.transpose() * dres_dtau * dtau * sh.n1;
+    add_block(out.stiffness_dynamic, wl * dres_dtau * dtau, A, A1);
   }
 
-  // ---- sea floor: exact integration over the parts of the element below the floor plane.
-  // The penetration is a cubic in xi, the foundation force times A_l of degree 6: Gauss on
-  // each sub-interval integrates it exactly, kink at the touchdown included. The moving
-  // interval ends add nothing to the tangent since the penetration is zero there.
-  if (seabed.enabled) {
-    for (const auto& [x0, x1] : contact_intervals(L, state.u, seabed.depth_m)) {
-      for (int g = 0; g < kGaussPoints; ++g) {
-        const double xi = x0 + (x1 - x0) * rule().xi[g];
-        const double wl = rule().w[g] * (x1 - x0) * L;
-        const ShapeAt sh = shape_at(L, xi);
-        const auto nz = sh.n.row(2);
-        const double delta = -seabed.depth_m - nz.dot(state.u);
-        out.residual_static.noalias() -= wl * kd * delta * nz.transpose();
-        out.stiffness_static.noalias() += wl * kd * nz.transpose() * nz;
-        if (!dynamics) continue;
-        out.residual_dynamic.noalias() += wl * cd * nz.dot(state.u_dot) * nz.transpose();
-        out.damping.noalias() += wl * cd * nz.transpose() * nz;
-      }
-    }
-  }
+  if (seabed.enabled) add_seabed(L, rod, seabed, state, dynamics, &out);
 
   const Vec3 t0(state.u(1), state.u(3), state.u(5)), t1(state.u(9), state.u(11), state.u(13));
   out.tension_start_n = state.u(6) * t0.norm();

@@ -166,4 +166,11 @@ ElementOutput rod_element(double length_m, const RodProperties& rod, const Seabe
                           const ElementState& state, const FluidAtGauss* fluid = nullptr,
                           bool dynamics = true);
 
+/// The sea-floor foundation terms of one element (part of rod_element): added to `out`'s
+/// static and dynamic residuals and tangents, and/or to `residual` (their sum), either may be
+/// null. Assumes seabed.enabled.
+void add_seabed(double length_m, const RodProperties& rod, const SeabedContact& seabed,
+                const ElementState& state, bool dynamics, ElementOutput* out,
+                ElementVector* residual = nullptr);
+
 }  // namespace floatsweep::engine::lines

@@ -225,6 +225,12 @@ struct Connection {
 enum class AnalysisType { statics, decay, dynamic };
 enum class Interaction { none, iteration, combined };
 enum class WaveDrift { none, mean, newman, full_qtf };
+/// Linear solver of the Newton iterations: the arrow Gauss elimination, or SuiteSparse's
+/// general sparse LU (UMFPACK) as an independent check.
+enum class NewtonSolver { arrow, sparse_lu };
+
+/// Default generalised-alpha spectral radius of a case with lines (1 without lines).
+inline constexpr double kLineRhoInfinity = 0.8;
 
 struct Analysis {
   AnalysisType type = AnalysisType::dynamic;
@@ -242,6 +248,8 @@ struct Analysis {
   double rho_infinity = 1.0;       ///< generalised-alpha spectral radius; 1 = trapezoidal
   double newton_tolerance = 1e-8;  ///< relative residual
   int newton_max_iterations = 25;
+  bool newton_reuse_tangent = true;  ///< modified Newton (time/generalized_alpha.hpp)
+  NewtonSolver newton_solver = NewtonSolver::arrow;
   core::SourceLocation where;
 };
 

@@ -18,10 +18,10 @@
 namespace floatsweep::engine::solve {
 
 struct ArrowBlock {
-  int offset = 0;              ///< first coordinate of the block in the whole system
-  BandMatrix band;             ///< A_k
-  core::MatX lower_coupling;   ///< L_k: n_k x nb
-  core::MatX upper_coupling;   ///< U_k: nb x n_k
+  int offset = 0;             ///< first coordinate of the block in the whole system
+  BandMatrix band;            ///< A_k
+  core::MatX lower_coupling;  ///< L_k: n_k x nb
+  core::MatX upper_coupling;  ///< U_k: nb x n_k
 };
 
 /// Shape of one block: its size and band half-widths.

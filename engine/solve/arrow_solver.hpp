@@ -24,8 +24,7 @@ class ArrowSolver {
   /// Factorises A with the rows and columns of `fixed` replaced by the identity. Returns the
   /// index of a coordinate that makes A (numerically) singular, or nothing on success.
   /// `threads` > 1 factors the line blocks in parallel (OpenMP).
-  std::optional<int> factor(const ArrowMatrix& a, const std::vector<bool>& fixed,
-                            int threads = 1);
+  std::optional<int> factor(const ArrowMatrix& a, const std::vector<bool>& fixed, int threads = 1);
   /// Solves A x = b (fixed rows of b are ignored and their x is 0). Requires factor().
   core::VecX solve(const core::VecX& b) const;
 
@@ -35,14 +34,27 @@ class ArrowSolver {
   struct BlockFactor {
     BandMatrix lu;
     std::vector<int> pivots;
-    core::MatX inv_lower;     ///< A_k^-1 L_k (scaled), n_k x nb
-    std::vector<int> touched; ///< body columns where L_k is non-zero
+    core::MatX inv_lower;         ///< A_k^-1 L_k (scaled), n_k x nb
+    std::vector<int> touched;     ///< body columns where L_k is non-zero
+    std::vector<int> upper_cols;  ///< line columns where U_k is non-zero
+    std::vector<int> rows;        ///< line rows where L_k is non-zero
+    core::MatX unit_solves;       ///< A_k^-1 e_r for those rows (when fewer than touched)
+    std::vector<double> work;     ///< scratch of the banded LU
+    int failure = -1;             ///< coordinate of a failed pivot, or -1
   };
+  /// Sizes the storage for a's shape; allocates only when the shape changed.
+  void reshape(const ArrowMatrix& a);
+  /// Scales, fixes and factors block k, then A_k^-1 L_k.
+  void factor_block(const ArrowBlock& src, std::size_t k);
+
   int nb_ = 0, n_ = 0;
+  int threads_ = 1;
+  double solve_work_ = 0.0;  ///< multiply-adds of the block solves (is solve() worth forking?)
   core::VecX scale_;
   std::vector<bool> fixed_;
-  std::vector<ArrowBlock> shape_;  ///< offsets and couplings of the (scaled) blocks
+  std::vector<ArrowBlock> shape_;  ///< offsets and U_k of the (scaled) blocks (no band, no L_k)
   std::vector<BlockFactor> factors_;
+  core::MatX s_;  ///< S before its LU (kept to reuse the storage)
   Eigen::PartialPivLU<core::MatX> schur_;
 };
 

@@ -4,6 +4,7 @@
 // pivoting), so that the banded LU factorises it in place. One mooring line's Newton block
 // (8 (N_E + 1) - 1 unknowns, an element couples 15 consecutive ones: kl = ku = 14).
 
+#include <cassert>
 #include <vector>
 
 #include "engine/core/types.hpp"
@@ -23,8 +24,17 @@ class BandMatrix {
 
   void set_zero();
   /// Element (i, j) inside the band (i - j <= kl, j - i <= ku); debug builds assert it.
-  double& operator()(int i, int j);
-  double operator()(int i, int j) const;
+  // Inline: the tangent assembly calls it for every entry.
+  double& operator()(int i, int j) {
+    assert(i >= 0 && i < n_ && j >= 0 && j < n_ && in_band(i, j));
+    return data_[static_cast<std::size_t>(kl_ + ku_ + i - j) +
+                 static_cast<std::size_t>(j) * static_cast<std::size_t>(leading())];
+  }
+  double operator()(int i, int j) const {
+    assert(i >= 0 && i < n_ && j >= 0 && j < n_ && in_band(i, j));
+    return data_[static_cast<std::size_t>(kl_ + ku_ + i - j) +
+                 static_cast<std::size_t>(j) * static_cast<std::size_t>(leading())];
+  }
   /// this += c * other (same n, kl, ku).
   void add_scaled(double c, const BandMatrix& other);
   /// y += A x.

@@ -2,10 +2,9 @@
 // A general sparse LU (SuiteSparse UMFPACK) of the same Newton matrix: the reference the
 // arrow solver is checked against, and a fallback for structures it does not cover.
 
+#include <Eigen/SparseCore>
 #include <optional>
 #include <vector>
-
-#include <Eigen/SparseCore>
 
 #include "engine/core/types.hpp"
 #include "engine/solve/arrow_matrix.hpp"
@@ -30,6 +29,7 @@ class UmfpackSolver {
   void release();
   Eigen::SparseMatrix<double> a_;  ///< the factorised matrix, compressed column (UMFPACK's form)
   std::vector<bool> fixed_;
+  core::VecX scale_;  ///< equilibration by the diagonal, as the arrow solver
   void* numeric_ = nullptr;
 };
 

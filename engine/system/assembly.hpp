@@ -2,12 +2,15 @@
 // The Newton system of the whole model. Every component adds its part of the residual
 //   R(q, v, a, t) = inertial + internal forces - applied forces   (N, N m per coordinate)
 // and of the tangents K = dR/dq, C = dR/dv, M = dR/da to the rows and columns of its own
-// unknowns. Dense storage for now (bodies only); the line issue brings the arrow-structured
-// storage behind the same calls.
+// unknowns. The tangents have the arrow structure of solve/arrow_matrix.hpp: the bodies'
+// block (dense, `K.body`), one band per line, and the couplings of each line's end
+// connections with the bodies.
 
 #include <string>
+#include <vector>
 
 #include "engine/core/types.hpp"
+#include "engine/solve/arrow_matrix.hpp"
 
 namespace floatsweep::engine::system {
 
@@ -24,7 +27,10 @@ struct State {
 
 class Assembly {
  public:
+  /// n body coordinates and no line blocks.
   explicit Assembly(int n);
+  /// nb body coordinates, then the line blocks in order.
+  Assembly(int nb, const std::vector<solve::ArrowBlockShape>& blocks);
   int size() const { return static_cast<int>(residual.size()); }
   /// Zeroes everything; with_tangent = false skips the matrices (residual-only evaluations).
   void reset(bool with_tangent);
@@ -39,7 +45,7 @@ class Assembly {
 
   core::VecX residual;
   core::VecX scale;  ///< sum of |contributions| per row: the yardstick for convergence
-  core::MatX K, C, M;
+  solve::ArrowMatrix K, C, M;
 
  private:
   bool with_tangent_ = true;

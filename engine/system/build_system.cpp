@@ -24,9 +24,9 @@ void check_supported(const model::Case& c) {
   const auto& env = c.environment;
   const bool any_hydro = std::any_of(c.bodies.begin(), c.bodies.end(),
                                      [](const auto& b) { return !b.hydro.set.empty(); });
-  if (env.waves.spectrum != model::WaveSpectrum::none && !any_hydro) {
+  if (env.waves.spectrum != model::WaveSpectrum::none && !any_hydro && c.lines.empty()) {
     unsupported(c, {}, "environment.waves",
-                "waves on bodies without a hydro data set (nothing for them to act on)");
+                "waves without a hydro data set or a line (nothing for them to act on)");
   }
   if (!c.lines.empty() && env.seabed.friction != 0.0) {
     unsupported(c, {}, "environment.seabed.friction",
@@ -121,7 +121,8 @@ int add_line(const model::Case& c, const model::Line& line,
              const std::map<std::string, int>& offset_of, int offset,
              std::vector<std::string>& names, std::vector<bool>& fixed, core::VecX& q0,
              std::vector<std::unique_ptr<Component>>& components,
-             std::vector<const lines::LineComponent*>& line_components) {
+             std::vector<const lines::LineComponent*>& line_components,
+             const std::shared_ptr<const environment::WaveField>& water) {
   const auto& env = c.environment;
   std::vector<lines::LineSegmentSpec> segments;
   for (const auto& seg : line.segments) {
@@ -161,6 +162,7 @@ int add_line(const model::Case& c, const model::Line& line,
   lines::LineEndTarget a = end(line.end_a, start_a), b = end(line.end_b, start_b);
   auto comp = std::make_unique<lines::LineComponent>(
       line.name, std::move(segments), floor, std::move(a), std::move(b), offset, start_a, start_b);
+  if (water) comp->set_water(environment::CurrentProfile(env.current), water, c.analysis.ramp_s);
   const int n = comp->unknowns();
   q0.conservativeResize(offset + n);
   q0.segment(offset, n) = comp->initial_unknowns();
@@ -174,6 +176,14 @@ int add_line(const model::Case& c, const model::Line& line,
 }
 
 }  // namespace
+
+std::vector<solve::ArrowBlockShape> System::block_shapes() const {
+  std::vector<solve::ArrowBlockShape> out;
+  for (const auto* l : lines_) {
+    out.push_back({l->unknowns(), lines::kLineHalfBandwidth, lines::kLineHalfBandwidth});
+  }
+  return out;
+}
 
 System build_system(const model::Case& c, const HydroLibrary& hydro) {
   check_supported(c);
@@ -227,9 +237,17 @@ System build_system(const model::Case& c, const HydroLibrary& hydro) {
     sys.components_.push_back(std::move(spring));
   }
   int offset = n;
+  // one wave field for all lines (a calm one without waves: the current alone)
+  std::shared_ptr<const environment::WaveField> water;
+  if (!c.lines.empty()) {
+    water = std::make_shared<const environment::WaveField>(
+        c.environment.waves.spectrum != model::WaveSpectrum::none
+            ? environment::make_wave_field(c.environment)
+            : environment::WaveField());
+  }
   for (const auto& line : c.lines) {
     offset = add_line(c, line, offset_of, offset, sys.dof_names_, sys.fixed_, sys.q0_,
-                      sys.components_, sys.lines_);
+                      sys.components_, sys.lines_, water);
   }
   return sys;
 }

@@ -32,6 +32,11 @@ class System {
   /// Initial coordinates: the bodies' positions as given in the case (m, rad), then every
   /// line's catenary start between its end points at those positions.
   const core::VecX& initial_q() const { return q0_; }
+  /// The arrow layout of the Newton matrix: body coordinates, then one band per line.
+  int body_size() const { return 6 * static_cast<int>(bodies_.size()); }
+  std::vector<solve::ArrowBlockShape> block_shapes() const;
+  /// An empty assembly of this system's shape.
+  Assembly make_assembly() const { return Assembly(body_size(), block_shapes()); }
 
   void assemble(const State& s, Assembly& out) const;
   /// Forward the time integrator's calls to every component (see Component).

@@ -1,6 +1,8 @@
 #include "engine/time/generalized_alpha.hpp"
 
+#include <chrono>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "engine/core/errors.hpp"
@@ -42,8 +44,10 @@ GeneralizedAlpha::GeneralizedAlpha(system::System& sys, StepperOptions options)
     : sys_(sys),
       options_(options),
       c_(AlphaCoefficients::from_rho_infinity(options.rho_infinity)),
-      assembly_(sys.size()) {
-  block_.assign(static_cast<std::size_t>(sys.size()), static_cast<int>(sys.bodies().size()));
+      assembly_(sys.make_assembly()),
+      tangent_(sys.body_size(), sys.block_shapes()),
+      solver_(options.solver, options.threads) {
+  block_.assign(static_cast<std::size_t>(sys.body_size()), 0);
   for (std::size_t b = 0; b < sys.bodies().size(); ++b) {
     for (int k = 0; k < 6; ++k) {
       block_[static_cast<std::size_t>(sys.bodies()[b]->offset() + k)] = static_cast<int>(b);
@@ -58,39 +62,68 @@ core::VecX GeneralizedAlpha::initial_acceleration(const core::VecX& q, const cor
   sys_.assemble({q, v, zero, t_s, loads::ramp_factor(t_s, options_.ramp_s), false}, assembly_);
   // Coordinates without inertia (a line's tension multipliers) are algebraic: their
   // acceleration is immaterial and is started at zero.
-  std::vector<bool> held = sys_.fixed();
-  for (Eigen::Index i = 0; i < assembly_.M.rows(); ++i) {
-    if (assembly_.M.row(i).isZero(0.0) && assembly_.M.col(i).isZero(0.0)) {
-      held[static_cast<std::size_t>(i)] = true;
-    }
-  }
+  std::vector<bool> held = solve::empty_rows_and_columns(assembly_.M);
+  for (std::size_t i = 0; i < held.size(); ++i) held[i] = held[i] || sys_.fixed()[i];
+  factored_h_ = 0.0;  // the factorisation below is of M, not of a Newton matrix
+  a_previous_.resize(0);
   if (auto bad = solver_.factor(assembly_.M, held)) {
     throw core::NumericalError(t_s, sys_.dof_name(*bad), "no mass or inertia in this coordinate");
   }
   return solver_.solve(-assembly_.residual);
 }
 
+void GeneralizedAlpha::form_tangent(double c_m, double c_c, double c_k) {
+  tangent_.set_zero();
+  tangent_.add_scaled(c_m, assembly_.M);
+  tangent_.add_scaled(c_c, assembly_.C);
+  tangent_.add_scaled(c_k, assembly_.K);
+  if (!options_.partitioned) return;
+  // `iteration`: each body alone, the lines alone; the coupling forces stay in the residual
+  const int nb = tangent_.body_size();
+  for (int i = 0; i < nb; ++i) {
+    for (int j = 0; j < nb; ++j) {
+      if (block_[static_cast<std::size_t>(i)] != block_[static_cast<std::size_t>(j)]) {
+        tangent_.body(i, j) = 0.0;
+      }
+    }
+  }
+  for (auto& blk : tangent_.blocks) {
+    blk.lower_coupling.setZero();
+    blk.upper_coupling.setZero();
+  }
+}
+
 int GeneralizedAlpha::step(Kinematics& s, double h) {
+  using Clock = std::chrono::steady_clock;
   const double am = c_.alpha_m, af = c_.alpha_f, beta = c_.beta, gamma = c_.gamma;
   const core::VecX q_n = s.q, v_n = s.v, a_n = s.a;
   const double t_f = s.t_s + (1.0 - af) * h;
   const double ramp = loads::ramp_factor(t_f, options_.ramp_s);
   sys_.begin_step(s.t_s, h, af);
-  // Predictor: constant acceleration.
+  // Predictor: the Taylor series to the third derivative, the jerk from the last step (a
+  // better start saves Newton iterations; it does not change the converged step).
   core::VecX q = q_n + h * v_n + 0.5 * h * h * a_n;
-  core::VecX v(q.size()), a(q.size());
+  if (a_previous_.size() == q.size() && previous_h_ == h) q += (h * h / 6.0) * (a_n - a_previous_);
+  core::VecX v(q.size()), a(q.size()), q_f(q.size()), v_f(q.size()), a_m(q.size());
   const double dv_dq = gamma / (beta * h), da_dq = 1.0 / (beta * h * h);
-  double residual = 0.0;
+  double residual = 0.0, previous = std::numeric_limits<double>::infinity();
   double last_step = 1.0;  // largest relative size of the last Newton increment
   int worst = 0;
+  // a factorisation of an earlier step is kept while it converges fast (reuse_tangent)
+  bool fresh = !(options_.reuse_tangent && solver_.factored() && factored_h_ == h);
+  auto evaluate = [&](bool with_tangent) {
+    const auto t0 = Clock::now();
+    assembly_.reset(with_tangent);
+    sys_.assemble({q_f, v_f, a_m, t_f, ramp, false}, assembly_);
+    assembly_s_ += std::chrono::duration<double>(Clock::now() - t0).count();
+  };
   for (int it = 0; it <= options_.max_iterations; ++it) {
     a = da_dq * (q - q_n - h * v_n) - (0.5 / beta - 1.0) * a_n;
     v = v_n + h * ((1.0 - gamma) * a_n + gamma * a);
-    const core::VecX q_f = (1.0 - af) * q + af * q_n;
-    const core::VecX v_f = (1.0 - af) * v + af * v_n;
-    const core::VecX a_m = (1.0 - am) * a + am * a_n;
-    assembly_.reset(true);
-    sys_.assemble({q_f, v_f, a_m, t_f, ramp, false}, assembly_);
+    q_f = (1.0 - af) * q + af * q_n;
+    v_f = (1.0 - af) * v + af * v_n;
+    a_m = (1.0 - am) * a + am * a_n;
+    evaluate(fresh);
     residual = scaled_residual(assembly_, sys_.fixed(), &worst);
     if (!std::isfinite(residual)) {
       throw core::NumericalError(s.t_s + h, sys_.dof_name(worst),
@@ -98,6 +131,8 @@ int GeneralizedAlpha::step(Kinematics& s, double h) {
     }
     // Converged, or the increments have reached round-off and cannot improve the residual.
     if (residual <= options_.tolerance || last_step < kRoundOffStep) {
+      a_previous_ = s.a;
+      previous_h_ = h;
       s.q = q;
       s.v = v;
       s.a = a;
@@ -107,16 +142,28 @@ int GeneralizedAlpha::step(Kinematics& s, double h) {
       return it;
     }
     if (it == options_.max_iterations) break;
-    const core::MatX tangent = (1.0 - am) * da_dq * assembly_.M + (1.0 - af) * dv_dq * assembly_.C +
-                               (1.0 - af) * assembly_.K;
-    if (auto bad = solver_.factor(tangent, sys_.fixed())) {
-      throw core::NumericalError(s.t_s + h, sys_.dof_name(*bad), "singular Newton matrix");
+    if (!fresh && !(residual <= kRefactorRate * previous)) {
+      fresh = true;  // the kept factorisation converges too slowly here: a new tangent
+      evaluate(true);
+    }
+    const auto t0 = Clock::now();
+    if (fresh) {
+      form_tangent((1.0 - am) * da_dq, (1.0 - af) * dv_dq, 1.0 - af);
+      if (auto bad = solver_.factor(tangent_, sys_.fixed())) {
+        factored_h_ = 0.0;
+        throw core::NumericalError(s.t_s + h, sys_.dof_name(*bad), "singular Newton matrix");
+      }
+      factored_h_ = h;
+      ++total_factorisations_;
     }
     const core::VecX dq = solver_.solve(assembly_.residual);
+    solve_s_ += std::chrono::duration<double>(Clock::now() - t0).count();
     last_step =
         (dq.cwiseAbs().array() / (q.cwiseAbs().array() + (q - q_n).cwiseAbs().array() + 1e-300))
             .maxCoeff();
     q -= dq;
+    previous = residual;
+    fresh = !options_.reuse_tangent;
   }
   std::ostringstream detail;
   detail << "Newton did not converge in " << options_.max_iterations

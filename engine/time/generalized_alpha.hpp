@@ -17,7 +17,7 @@
 #include <string>
 
 #include "engine/core/types.hpp"
-#include "engine/solve/dense_solver.hpp"
+#include "engine/solve/linear_solver.hpp"
 #include "engine/system/system.hpp"
 
 namespace floatsweep::engine::time {
@@ -41,7 +41,18 @@ struct StepperOptions {
   /// forces between bodies being exchanged through the residual until it converges. The
   /// converged step is the same as the monolithic one; it takes more iterations.
   bool partitioned = false;
+  /// Modified Newton: keep the factorised Newton matrix across iterations and steps while it
+  /// still converges fast (each iteration then costs one residual and one back-substitution);
+  /// refactor when the residual falls by less than kRefactorRate per iteration or the step
+  /// size changes. The converged step is the same to the tolerance.
+  bool reuse_tangent = true;
+  solve::SolverKind solver = solve::SolverKind::arrow;
+  int threads = 1;  ///< for the line blocks of the solve
 };
+
+/// A reused factorisation is dropped when an iteration reduces the scaled residual by less
+/// than this factor: full Newton then takes over (quadratic convergence near the solution).
+inline constexpr double kRefactorRate = 0.3;
 
 /// Kinematic state of the whole system at one instant.
 struct Kinematics {
@@ -62,15 +73,28 @@ class GeneralizedAlpha {
   int step(Kinematics& state, double h_s);
 
   long total_iterations() const { return total_iterations_; }
+  /// Factorisations of the Newton matrix so far (with reuse, far fewer than iterations).
+  long total_factorisations() const { return total_factorisations_; }
+  /// Wall time spent assembling (residuals and tangents) and in the linear solver, s.
+  double assembly_seconds() const { return assembly_s_; }
+  double solve_seconds() const { return solve_s_; }
 
  private:
   system::System& sys_;
   StepperOptions options_;
   AlphaCoefficients c_;
+  /// The Newton matrix c_m M + c_c C + K, without the couplings `partitioned` drops.
+  void form_tangent(double c_m, double c_c, double c_k);
+
   system::Assembly assembly_;
-  solve::DenseSolver solver_;
-  std::vector<int> block_;  ///< partition of each coordinate (body index; bodies: N for the rest)
-  long total_iterations_ = 0;
+  solve::ArrowMatrix tangent_;
+  solve::LinearSolver solver_;
+  double factored_h_ = 0.0;  ///< step size of the current factorisation (0: none)
+  core::VecX a_previous_;    ///< acceleration at the start of the last step (predictor)
+  double previous_h_ = 0.0;
+  std::vector<int> block_;  ///< partition of each body coordinate (its body's index)
+  long total_iterations_ = 0, total_factorisations_ = 0;
+  double assembly_s_ = 0.0, solve_s_ = 0.0;
 };
 
 }  // namespace floatsweep::engine::time

@@ -35,6 +35,9 @@ void print_profile(const model::Case& c, const RunTiming& t, double write_s) {
   j.key("write_s").number(write_s);
   j.key("steps").integer(t.steps);
   j.key("newton_iterations").integer(t.newton_iterations);
+  j.key("factorisations").integer(t.factorisations);
+  j.key("assembly_s").number(t.assembly_s);
+  j.key("solve_s").number(t.solve_s);
   j.key("peak_rss_kib").integer(peak_rss_kib());
   j.end_object();
   std::cout << j.str() << '\n';

@@ -14,7 +14,7 @@ enum class Wrt { q = 0, v = 1, a = 2 };
 /// The residual at (q, v, a): at t = 3 s with the loads fully ramped in, or in statics.
 inline core::VecX residual(const engine::system::System& sys, const core::VecX& q,
                            const core::VecX& v, const core::VecX& a, bool statics = false) {
-  engine::system::Assembly out(sys.size());
+  engine::system::Assembly out = sys.make_assembly();
   out.reset(false);
   sys.assemble({q, v, a, statics ? 0.0 : 3.0, statics ? 0.0 : 1.0, statics}, out);
   return out.residual;

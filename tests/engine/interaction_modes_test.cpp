@@ -17,7 +17,8 @@ namespace fs = floatsweep;
 
 namespace {
 
-std::vector<double> run(const std::string& yaml) {
+// Every recorded dataset (motions in m and rad, tensions in N), one vector each.
+std::vector<std::vector<double>> run(const std::string& yaml, long* iterations = nullptr) {
   const auto c = fs::testing::case_from_yaml(yaml);
   auto sys = fs::engine::system::build_system(c, fs::scheduler::load_hydro(c));
   const auto eq = fs::engine::analysis::solve_statics(sys, sys.initial_q());
@@ -27,14 +28,25 @@ std::vector<double> run(const std::string& yaml) {
                          : eq.q;
   const auto r = fs::engine::analysis::run_time_domain(sys, c.analysis, start, rec);
   EXPECT_FALSE(r.failure.has_value()) << (r.failure ? r.failure->what() : "");
-  std::vector<double> out;
-  for (const auto& d : rec.datasets()) out.insert(out.end(), d.values.begin(), d.values.end());
+  if (iterations) *iterations = r.newton_iterations;
+  std::vector<std::vector<double>> out;
+  for (const auto& d : rec.datasets()) out.push_back(d.values);
   return out;
 }
 
-double max_difference(const std::vector<double>& a, const std::vector<double>& b) {
+// The largest difference of two runs, relative to the largest magnitude of its dataset.
+double max_difference(const std::vector<std::vector<double>>& a,
+                      const std::vector<std::vector<double>>& b) {
+  EXPECT_EQ(a.size(), b.size());
   double d = 0.0;
-  for (std::size_t i = 0; i < a.size(); ++i) d = std::max(d, std::abs(a[i] - b[i]));
+  for (std::size_t k = 0; k < a.size() && k < b.size(); ++k) {
+    double diff = 0.0, size = 0.0;
+    for (std::size_t i = 0; i < a[k].size(); ++i) {
+      diff = std::max(diff, std::abs(a[k][i] - b[k][i]));
+      size = std::max(size, std::abs(a[k][i]));
+    }
+    if (size > 0) d = std::max(d, diff / size);
+  }
   return d;
 }
 
@@ -56,18 +68,22 @@ connections:
      b: {body: shuttle, point: [155, -1, 2]}, stiffness: 1868.0, unstretched_length: 30.0}
 analysis: {type: decay, body: fpso, dof: surge, offset: 20, duration: 600, time_step: 0.5,
            interaction: )") +
-         interaction + ", newton: {tolerance: 1.0e-11}}\n";
+         interaction + ", newton: {tolerance: 1.0e-11, reuse_tangent: false}}\n";
 }
 
 TEST(InteractionModes, IterationConvergesToTheMonolithicSolution) {
-  const auto combined = run(tandem("combined"));
+  long it_combined = 0, it_iteration = 0;
+  const auto combined = run(tandem("combined"), &it_combined);
   const auto none = run(tandem("none"));
-  const auto iteration = run(tandem("iteration"));
+  const auto iteration = run(tandem("iteration"), &it_iteration);
   ASSERT_EQ(combined.size(), iteration.size());
   // Without hydrodynamic data all three are the same model; the partitioned solve only
   // converges to it, to the Newton tolerance (positions of hundreds of m, tensions of 1e5 N).
   EXPECT_EQ(max_difference(combined, none), 0.0);
-  EXPECT_LT(max_difference(combined, iteration), 1e-4);
+  EXPECT_LT(max_difference(combined, iteration), 1e-8);
+  // the hawser's coupling is exchanged through the residual: linear convergence, more
+  // iterations than the monolithic Newton (the proof that the solve is partitioned)
+  EXPECT_GT(it_iteration, it_combined + it_combined / 2);
 }
 
 TEST(InteractionModes, IterationEqualsNoneOnTwoBodyData) {
@@ -95,7 +111,7 @@ connections:
   - {name: pto, kind: spring, a: {body: float, point: [0, 0, 0]}, b: {body: spar, point: [0, 0, 0]},
      stiffness: 5.0e5, unstretched_length: 20.57, tension_only: false, damping: 1.0e5}
 analysis: {type: dynamic, duration: 60, time_step: 0.08, ramp: 20, interaction: )" +
-           interaction + ", newton: {tolerance: 1.0e-11}}\n";
+           interaction + ", newton: {tolerance: 1.0e-11, reuse_tangent: false}}\n";
   };
   // Both keep only each body's own blocks; the spring-damper between them is the coupling
   // that `iteration` exchanges.

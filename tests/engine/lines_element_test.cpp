@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "engine/lines/rod_element.hpp"
+#include "engine/lines/rod_residual.hpp"
 
 namespace ln = floatsweep::engine::lines;
 
@@ -181,6 +182,20 @@ TEST_P(LinesElementTangent, EveryTangentEqualsTheFiniteDifferenceJacobian) {
     const ElementMatrix kd = fd_jacobian(L, rod, sb_k, s, &fluid, 0, Part::dynamic_only);
     EXPECT_GT(ok.stiffness_dynamic.norm(), 0) << c.what;
     EXPECT_LT((ok.stiffness_dynamic - kd).norm(), 1e-6 * ok.stiffness_dynamic.norm()) << c.what;
+    // the residual-only kernel of modified Newton computes the same residual, row by row
+    // against the magnitude of the row's terms
+    const ln::ElementShapes shapes(L);
+    for (const bool dynamics : {true, false}) {
+      const ElementVector fast = ln::rod_element_residual(shapes, rod, sb, s, &fluid, dynamics);
+      const auto full = ln::rod_element(L, rod, sb, s, &fluid, dynamics);
+      const ElementVector ref =
+          full.residual_static + (dynamics ? full.residual_dynamic : ElementVector::Zero());
+      const double size = 1e-12 * (full.residual_static.cwiseAbs().maxCoeff() +
+                                   full.residual_dynamic.cwiseAbs().maxCoeff());
+      for (int k = 0; k < ln::kElementDofs; ++k) {
+        EXPECT_NEAR(fast(k), ref(k), size + 1e-12 * std::abs(ref(k))) << c.what << " row " << k;
+      }
+    }
   }
 }
 

@@ -82,23 +82,24 @@ TEST(LinesSystemTangent, LineOnABodyMatchesFiniteDifferences) {
       fs::engine::bodies::point_position(fs::engine::bodies::make_pose(sys.initial_q().head<6>()),
                                          p);
   for (int i = 0; i < 3; ++i) q(6 + 32 + 2 * i) += moved(i);
-  fs::engine::system::Assembly out(n);
+  fs::engine::system::Assembly out = sys.make_assembly();
   out.reset(true);
   sys.assemble({q, v, a, 3.0, 1.0, false}, out);
-  const double e_m = tangent_error(sys, q, v, a, fs::testing::Wrt::a, out.M);
-  const double e_c = tangent_error(sys, q, v, a, fs::testing::Wrt::v, out.C);
+  const double e_m = tangent_error(sys, q, v, a, fs::testing::Wrt::a, out.M.to_dense());
+  const double e_c = tangent_error(sys, q, v, a, fs::testing::Wrt::v, out.C.to_dense());
   const VecX zero = VecX::Zero(n);
   out.reset(true);
   sys.assemble({q, zero, a, 3.0, 1.0, false}, out);
-  const double e_k = tangent_error(sys, q, zero, a, fs::testing::Wrt::q, out.K);
+  const double e_k = tangent_error(sys, q, zero, a, fs::testing::Wrt::q, out.K.to_dense());
   // statics: the static part only
   out.reset(true);
   sys.assemble({q, zero, zero, 0.0, 0.0, true}, out);
   const MatX fd_static = fs::testing::central_difference(sys, q, zero, zero, fs::testing::Wrt::q,
                                                          /*statics=*/true);
   double e_ks = 0;
+  const MatX k_static = out.K.to_dense();
   for (int k = 0; k < n; ++k) {
-    e_ks = std::max(e_ks, (fd_static.col(k) - out.K.col(k)).norm() / out.K.col(k).norm());
+    e_ks = std::max(e_ks, (fd_static.col(k) - k_static.col(k)).norm() / k_static.col(k).norm());
   }
   std::printf("[tangent] line on a body: K %.2e (statics %.2e), C %.2e, M %.2e\n", e_k, e_ks, e_c,
               e_m);

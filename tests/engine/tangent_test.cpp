@@ -59,16 +59,16 @@ TEST(Tangent, MatchesFiniteDifferencesOfTheResidual) {
     v(i) = (i % 3 == 0 ? 0.3 : -0.2) * (i < 6 ? 1.0 : 0.5) * (i % 6 >= 3 ? 0.1 : 1.0);
     a(i) = (i % 2 == 0 ? 0.05 : -0.04) * (i % 6 >= 3 ? 0.1 : 1.0);
   }
-  fs::engine::system::Assembly out(n);
+  fs::engine::system::Assembly out = sys.make_assembly();
   out.reset(true);
   sys.assemble({q, v, a, 3.0, 1.0, false}, out);
-  EXPECT_LT(tangent_error(sys, q, v, a, fs::testing::Wrt::a, out.M), 1e-7);
-  EXPECT_LT(tangent_error(sys, q, v, a, fs::testing::Wrt::v, out.C), 1e-5);
+  EXPECT_LT(tangent_error(sys, q, v, a, fs::testing::Wrt::a, out.M.to_dense()), 1e-7);
+  EXPECT_LT(tangent_error(sys, q, v, a, fs::testing::Wrt::v, out.C.to_dense()), 1e-5);
 
   const VecX zero = VecX::Zero(n);
   out.reset(true);
   sys.assemble({q, zero, a, 3.0, 1.0, false}, out);
-  EXPECT_LT(tangent_error(sys, q, zero, a, fs::testing::Wrt::q, out.K), 1e-5);
+  EXPECT_LT(tangent_error(sys, q, zero, a, fs::testing::Wrt::q, out.K.to_dense()), 1e-5);
 }
 
 }  // namespace

@@ -208,8 +208,12 @@ TEST(CaseReader, DefaultsApplied) {
   EXPECT_DOUBLE_EQ(c.analysis.ramp_s, 0.0);
   EXPECT_EQ(c.analysis.interaction, model::Interaction::combined);
   EXPECT_EQ(c.analysis.wave_drift, model::WaveDrift::none);
-  EXPECT_DOUBLE_EQ(c.analysis.rho_infinity, 1.0);
+  // kBase has a line: numerical damping of its axial modes by default
+  ASSERT_FALSE(c.lines.empty());
+  EXPECT_DOUBLE_EQ(c.analysis.rho_infinity, 0.8);
   EXPECT_DOUBLE_EQ(c.analysis.newton_tolerance, 1e-8);
+  EXPECT_TRUE(c.analysis.newton_reuse_tangent);
+  EXPECT_EQ(c.analysis.newton_solver, model::NewtonSolver::arrow);
   EXPECT_EQ(c.analysis.newton_max_iterations, 25);
 }
 
@@ -437,8 +441,9 @@ TEST(CaseReaderErrors, LineTooShortBetweenFixedEnds) {
   const auto e = error_of(text);
   EXPECT_EQ(e.where().line, line_of(text, "- {type: chain"));  // the list itself
   EXPECT_EQ(e.where().key_path, "lines[0].segments");
-  EXPECT_CONTAINS(e.expected(), "total length >= 300 m");
+  EXPECT_CONTAINS(e.expected(), "fixed ends 300 m apart");
   EXPECT_CONTAINS(e.expected(), "too short to reach its ends");
+  EXPECT_CONTAINS(e.expected(), "reaches 275 m");
   EXPECT_EQ(e.found(), "250 m");
 }
 

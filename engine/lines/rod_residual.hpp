@@ -1,0 +1,29 @@
+#pragma once
+// The residual of one rod element alone, fast: what modified Newton evaluates in every
+// iteration between factorisations (rod_element.hpp computes the same residual together
+// with its six 15 x 15 tangents; a test holds the two equal). The Hermite and Lagrange shape
+// values at the Gauss points depend only on the element length and are precomputed, and
+// each position component uses only its 4 Hermite unknowns instead of 3 x 15 matrices.
+
+#include <array>
+
+#include "engine/lines/rod_element.hpp"
+
+namespace floatsweep::engine::lines {
+
+/// Shape values at the Gauss points of an element of one unstretched length.
+struct ElementShapes {
+  explicit ElementShapes(double length_m);
+  double length_m;
+  std::array<std::array<double, 4>, kGaussPoints> a, a1, a2;  ///< A_l, A_l', A_l'' (1, 1/m, 1/m^2)
+  std::array<std::array<double, 3>, kGaussPoints> p;          ///< P_m
+  std::array<double, kGaussPoints> wl;                        ///< Gauss weight x L, m
+};
+
+/// residual_static + residual_dynamic of rod_element (only the static part when
+/// !dynamics), with the same units per row.
+ElementVector rod_element_residual(const ElementShapes& shapes, const RodProperties& rod,
+                                   const SeabedContact& seabed, const ElementState& state,
+                                   const FluidAtGauss* fluid, bool dynamics);
+
+}  // namespace floatsweep::engine::lines

@@ -1,0 +1,79 @@
+#include "engine/solve/arrow_matrix.hpp"
+
+#include <algorithm>
+#include <cassert>
+
+namespace floatsweep::engine::solve {
+
+ArrowMatrix::ArrowMatrix(int nb, const std::vector<ArrowBlockShape>& blocks_shape)
+    : body(core::MatX::Zero(nb, nb)), size_(nb) {
+  blocks.resize(blocks_shape.size());
+  for (std::size_t k = 0; k < blocks_shape.size(); ++k) {
+    const ArrowBlockShape& s = blocks_shape[k];
+    ArrowBlock& b = blocks[k];
+    b.offset = size_;
+    b.band = BandMatrix(s.size, s.lower, s.upper);
+    b.lower_coupling = core::MatX::Zero(s.size, nb);
+    b.upper_coupling = core::MatX::Zero(nb, s.size);
+    size_ += s.size;
+  }
+}
+
+void ArrowMatrix::set_zero() {
+  body.setZero();
+  for (ArrowBlock& b : blocks) {
+    b.band.set_zero();
+    b.lower_coupling.setZero();
+    b.upper_coupling.setZero();
+  }
+}
+
+void ArrowMatrix::add_scaled(double c, const ArrowMatrix& other) {
+  assert(other.size_ == size_ && other.blocks.size() == blocks.size());
+  body += c * other.body;
+  for (std::size_t k = 0; k < blocks.size(); ++k) {
+    ArrowBlock& b = blocks[k];
+    const ArrowBlock& o = other.blocks[k];
+    b.band.add_scaled(c, o.band);
+    b.lower_coupling += c * o.lower_coupling;
+    b.upper_coupling += c * o.upper_coupling;
+  }
+}
+
+core::VecX ArrowMatrix::multiply(const core::VecX& x) const {
+  assert(x.size() == size_);
+  const int nb = body_size();
+  core::VecX y = core::VecX::Zero(size_);
+  y.head(nb).noalias() = body * x.head(nb);
+  for (const ArrowBlock& b : blocks) {
+    const int n = b.band.size();
+    y.head(nb).noalias() += b.upper_coupling * x.segment(b.offset, n);
+    y.segment(b.offset, n).noalias() += b.lower_coupling * x.head(nb);
+    b.band.multiply_add(x.data() + b.offset, y.data() + b.offset);
+  }
+  return y;
+}
+
+core::MatX ArrowMatrix::to_dense() const {
+  const int nb = body_size();
+  core::MatX a = core::MatX::Zero(size_, size_);
+  a.topLeftCorner(nb, nb) = body;
+  for (const ArrowBlock& b : blocks) {
+    const int n = b.band.size();
+    a.block(b.offset, b.offset, n, n) = b.band.to_dense();
+    a.block(b.offset, 0, n, nb) = b.lower_coupling;
+    a.block(0, b.offset, nb, n) = b.upper_coupling;
+  }
+  return a;
+}
+
+int ArrowMatrix::block_of(int i) const {
+  assert(i >= 0 && i < size_);
+  if (i < body_size()) return -1;
+  // The last block starting at or before i (offsets increase).
+  const auto it = std::upper_bound(blocks.begin(), blocks.end(), i,
+                                   [](int v, const ArrowBlock& b) { return v < b.offset; });
+  return static_cast<int>(it - blocks.begin()) - 1;
+}
+
+}  // namespace floatsweep::engine::solve

@@ -1,0 +1,59 @@
+#include "engine/solve/linear_solver.hpp"
+
+#include "engine/solve/umfpack_solver.hpp"
+
+namespace floatsweep::engine::solve {
+
+LinearSolver::LinearSolver(SolverKind kind, int threads) : kind_(kind), threads_(threads) {
+  if (kind_ == SolverKind::sparse_lu) sparse_ = std::make_unique<UmfpackSolver>();
+}
+LinearSolver::LinearSolver(LinearSolver&&) noexcept = default;
+LinearSolver& LinearSolver::operator=(LinearSolver&&) noexcept = default;
+LinearSolver::~LinearSolver() = default;
+
+std::optional<int> LinearSolver::factor(const ArrowMatrix& a, const std::vector<bool>& fixed) {
+  factored_ = false;
+  auto bad =
+      kind_ == SolverKind::arrow ? arrow_.factor(a, fixed, threads_) : sparse_->factor(a, fixed);
+  factored_ = !bad;
+  return bad;
+}
+
+core::VecX LinearSolver::solve(const core::VecX& b) const {
+  return kind_ == SolverKind::arrow ? arrow_.solve(b) : sparse_->solve(b);
+}
+
+std::vector<bool> empty_rows_and_columns(const ArrowMatrix& a) {
+  const int nb = a.body_size();
+  std::vector<bool> empty(static_cast<std::size_t>(a.size()), true);
+  auto mark = [&](int i) { empty[static_cast<std::size_t>(i)] = false; };
+  for (int i = 0; i < nb; ++i) {
+    for (int j = 0; j < nb; ++j) {
+      if (a.body(i, j) != 0.0) {
+        mark(i);
+        mark(j);
+      }
+    }
+  }
+  for (const ArrowBlock& blk : a.blocks) {
+    const BandMatrix& band = blk.band;
+    for (int j = 0; j < band.size(); ++j) {
+      for (int i = std::max(0, j - band.upper()); i <= std::min(band.size() - 1, j + band.lower());
+           ++i) {
+        if (band(i, j) != 0.0) {
+          mark(blk.offset + i);
+          mark(blk.offset + j);
+        }
+      }
+      for (int b = 0; b < nb; ++b) {
+        if (blk.lower_coupling(j, b) != 0.0 || blk.upper_coupling(b, j) != 0.0) {
+          mark(blk.offset + j);
+          mark(b);
+        }
+      }
+    }
+  }
+  return empty;
+}
+
+}  // namespace floatsweep::engine::solve

@@ -1,0 +1,45 @@
+#pragma once
+// The linear solve of every Newton iteration, by the method the case asks for: the arrow
+// (Schur complement) Gauss elimination (default), or SuiteSparse's general sparse LU as an
+// independent check of it (`analysis.newton.solver: sparse_lu`).
+
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "engine/core/types.hpp"
+#include "engine/solve/arrow_matrix.hpp"
+#include "engine/solve/arrow_solver.hpp"
+
+namespace floatsweep::engine::solve {
+
+enum class SolverKind { arrow, sparse_lu };
+
+class UmfpackSolver;
+
+class LinearSolver {
+ public:
+  explicit LinearSolver(SolverKind kind = SolverKind::arrow, int threads = 1);
+  LinearSolver(LinearSolver&&) noexcept;
+  LinearSolver& operator=(LinearSolver&&) noexcept;
+  ~LinearSolver();
+
+  /// Factorises A (fixed rows and columns replaced by the identity). Returns a coordinate
+  /// that makes A singular, or nothing on success.
+  std::optional<int> factor(const ArrowMatrix& a, const std::vector<bool>& fixed);
+  /// Solves A x = b with the last factorisation (fixed rows: x = 0).
+  core::VecX solve(const core::VecX& b) const;
+  bool factored() const { return factored_; }
+
+ private:
+  SolverKind kind_;
+  int threads_;
+  bool factored_ = false;
+  ArrowSolver arrow_;
+  std::unique_ptr<UmfpackSolver> sparse_;
+};
+
+/// Coordinates whose row and column of A are exactly zero (no term at all acts on them).
+std::vector<bool> empty_rows_and_columns(const ArrowMatrix& a);
+
+}  // namespace floatsweep::engine::solve
