@@ -94,7 +94,7 @@ model::LineEnd read_line_end(const YamlNode& e, const model::Case& c, const std:
 model::Line read_line(const YamlNode& item, const model::Case& c, const std::string& base_dir,
                       std::vector<std::string>& names) {
   item.expect_map("a line {name, end_a, end_b, segments}");
-  item.check_keys({"name", "end_a", "end_b", "segments"});
+  item.check_keys({"name", "end_a", "end_b", "segments", "outputs"});
   model::Line line;
   line.where = item.where();
   line.name = read_unique_name(item, names, "line");
@@ -116,6 +116,18 @@ model::Line read_line(const YamlNode& item, const model::Case& c, const std::str
     seg.elements = static_cast<int>(s.required_integer("elements", 1, "elements"));
     total_m += seg.length_m;
     line.segments.push_back(std::move(seg));
+  }
+  if (auto out = item.find("outputs")) {
+    out->expect_map("a mapping {nodes, shape}");
+    out->check_keys({"nodes", "shape"});
+    int elements = 0;
+    for (const auto& seg : line.segments) elements += seg.elements;
+    if (auto nodes = out->find("nodes")) {
+      for (const auto& n : nodes->items("a list of node indices (0 = end_a)")) {
+        line.output_nodes.push_back(static_cast<int>(n.as_integer(0, "node", elements)));
+      }
+    }
+    line.output_shape = out->bool_or("shape", false);
   }
   // Two fixed ends: a taut line may be shorter than their distance (pretension), but not so
   // short that it would have to stretch past its breaking strain MBL / EA (past

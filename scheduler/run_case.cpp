@@ -42,7 +42,7 @@ std::vector<core::ChannelSummary> summarise_channels(const std::vector<core::Dat
   for (const auto& d : datasets) {
     const std::size_t nc = d.columns();
     const std::size_t nt = nc ? d.values.size() / nc : 0;
-    if (nt == 0) continue;
+    if (nt == 0 || !d.summarise) continue;
     for (std::size_t c = 0; c < nc; ++c) {
       std::vector<double> x(nt);
       for (std::size_t i = 0; i < nt; ++i) x[i] = d.values[i * nc + c];

@@ -7,7 +7,9 @@ Recorder::Recorder(const system::System& sys)
       motion_(sys.bodies().size()),
       tension_(sys.springs().size()),
       line_a_(sys.lines().size()),
-      line_b_(sys.lines().size()) {}
+      line_b_(sys.lines().size()),
+      node_t_(sys.lines().size()),
+      shape_(sys.lines().size()) {}
 
 void Recorder::record(double t_s, const core::VecX& q, const core::VecX& v) {
   if (waves_) elevation_.push_back(waves_->elevation(0.0, 0.0, t_s));
@@ -20,8 +22,16 @@ void Recorder::record(double t_s, const core::VecX& q, const core::VecX& v) {
     tension_[s].push_back(sys_.springs()[s]->tension(q, v));
   }
   for (std::size_t l = 0; l < sys_.lines().size(); ++l) {
-    line_a_[l].push_back(sys_.lines()[l]->tension_a(q));
-    line_b_[l].push_back(sys_.lines()[l]->tension_b(q));
+    const auto* line = sys_.lines()[l];
+    line_a_[l].push_back(line->tension_a(q));
+    line_b_[l].push_back(line->tension_b(q));
+    for (const int n : line->outputs().nodes) node_t_[l].push_back(line->node_tension(q, n));
+    if (line->outputs().shape) {
+      for (int n = 0; n <= line->elements(); ++n) {
+        const core::Vec3 p = line->node_position(q, n);
+        shape_[l].insert(shape_[l].end(), {p.x(), p.y(), p.z()});
+      }
+    }
   }
 }
 
@@ -36,12 +46,46 @@ std::vector<core::Dataset> Recorder::datasets() const {
     out.push_back(std::move(d));
   }
   for (std::size_t l = 0; l < sys_.lines().size(); ++l) {
+    const auto* line = sys_.lines()[l];
     for (const bool a : {true, false}) {
       core::Dataset d;
       d.path = "lines/" + sys_.lines()[l]->name() + (a ? "/tension_a" : "/tension_b");
       d.column_names = {"tension"};
       d.column_units = {"N"};
       d.values = a ? line_a_[l] : line_b_[l];
+      out.push_back(std::move(d));
+      // utilisation: tension over the breaking load of the line type at that end
+      const auto& mbl = a ? line->outputs().mbl_a_n : line->outputs().mbl_b_n;
+      if (!mbl) continue;
+      core::Dataset u;
+      u.path = "lines/" + line->name() + (a ? "/utilisation_a" : "/utilisation_b");
+      u.column_names = {"utilisation"};
+      u.column_units = {"-"};
+      u.values = a ? line_a_[l] : line_b_[l];
+      for (double& x : u.values) x /= *mbl;
+      out.push_back(std::move(u));
+    }
+    if (!line->outputs().nodes.empty()) {
+      core::Dataset d;
+      d.path = "lines/" + line->name() + "/node_tension";
+      for (const int n : line->outputs().nodes) {
+        d.column_names.push_back("tension_node_" + std::to_string(n));
+        d.column_units.push_back("N");
+      }
+      d.values = node_t_[l];
+      out.push_back(std::move(d));
+    }
+    if (line->outputs().shape) {
+      core::Dataset d;
+      d.path = "lines/" + line->name() + "/shape";
+      for (int n = 0; n <= line->elements(); ++n) {
+        for (const char* axis : {"x", "y", "z"}) {
+          d.column_names.push_back(std::string(axis) + "_node_" + std::to_string(n));
+          d.column_units.push_back("m");
+        }
+      }
+      d.values = shape_[l];
+      d.summarise = false;
       out.push_back(std::move(d));
     }
   }

@@ -32,6 +32,7 @@ struct Dataset {
   std::vector<std::string> column_names;  ///< one per column (e.g. surge ... yaw)
   std::vector<std::string> column_units;  ///< one per column
   std::vector<double> values;             ///< nt * columns
+  bool summarise = true;  ///< statistics and spectra of each column (not for a line's shape)
   std::size_t columns() const { return column_names.size(); }
 };
 

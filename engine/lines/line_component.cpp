@@ -277,6 +277,18 @@ void LineComponent::begin_step(double t_n_s, double h_s, double alpha_f) {
   }
 }
 
+double LineComponent::node_tension(const core::VecX& q, int n) const {
+  const core::VecX u = internal(q);
+  const int b = 8 * n;
+  return u(b + 6) * core::Vec3(u(b + 1), u(b + 3), u(b + 5)).norm();
+}
+
+core::Vec3 LineComponent::node_position(const core::VecX& q, int n) const {
+  const core::VecX u = internal(q);
+  const int b = 8 * n;
+  return core::Vec3(u(b), u(b + 2), u(b + 4));
+}
+
 double LineComponent::tension_a(const core::VecX& q) const {
   const core::VecX u = internal(q);
   return u(6) * core::Vec3(u(1), u(3), u(5)).norm();

@@ -42,6 +42,14 @@ inline constexpr int kLineHalfBandwidth = kElementDofs - 1;
 /// Penalty stiffness of an end, relative to EA / L_e of the end element (-).
 inline constexpr double kEndStiffnessFactor = 1e3;
 
+/// What is recorded of a line beyond its end tensions.
+struct LineOutputs {
+  std::vector<int> nodes;         ///< node indices whose tension is recorded
+  bool shape = false;             ///< every node's position at each output step
+  std::optional<double> mbl_a_n;  ///< MBL of the line type at end a (utilisation), N
+  std::optional<double> mbl_b_n;  ///< MBL of the line type at end b, N
+};
+
 /// Where one end of a line is held.
 struct LineEndTarget {
   model::LineEndKind kind = model::LineEndKind::anchor;
@@ -72,6 +80,8 @@ class LineComponent : public system::Component {
   void set_water(environment::CurrentProfile current,
                  std::shared_ptr<const environment::WaveField> waves, double ramp_s);
   void start(double t_s, const core::VecX& q, const core::VecX& v) override;
+  void set_outputs(LineOutputs outputs) { outputs_ = std::move(outputs); }
+  const LineOutputs& outputs() const { return outputs_; }
   void begin_step(double t_n_s, double h_s, double alpha_f) override;
   void end_step(double t_s, const core::VecX& q, const core::VecX& v) override;
 
@@ -87,6 +97,9 @@ class LineComponent : public system::Component {
   /// True tension lambda |r'| at end a / end b in the state q (N).
   double tension_a(const core::VecX& q) const;
   double tension_b(const core::VecX& q) const;
+  /// True tension (N) and global position (m) of node n (0 = end a ... elements() = end b).
+  double node_tension(const core::VecX& q, int n) const;
+  core::Vec3 node_position(const core::VecX& q, int n) const;
   /// The force the line applies on whatever end b is attached to (its end spring), global, N.
   core::Vec3 force_b(const core::VecX& q, double t_s = 0.0, double ramp = 1.0,
                      bool statics = true) const;
@@ -124,6 +137,7 @@ class LineComponent : public system::Component {
   double k_a_ = 0.0, k_b_ = 0.0;  ///< end penalty stiffnesses, N/m
   core::Vec3 ref_a_, ref_b_;      ///< r_ref of the ends (global, m)
   core::VecX x0_;
+  LineOutputs outputs_;
   // the water (set_water) and its kinematics at the Gauss points for the current step
   environment::CurrentProfile current_;
   std::shared_ptr<const environment::WaveField> waves_;

@@ -199,6 +199,9 @@ struct Line {
   LineEnd end_a;
   LineEnd end_b;
   std::vector<Segment> segments;
+  // outputs beyond the end tensions (case-file extension)
+  std::vector<int> output_nodes;  ///< node indices (0 = end a) whose tension is recorded
+  bool output_shape = false;      ///< record every node's position at each output step
   core::SourceLocation where;
 };
 

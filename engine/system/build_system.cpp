@@ -163,6 +163,17 @@ int add_line(const model::Case& c, const model::Line& line,
   auto comp = std::make_unique<lines::LineComponent>(
       line.name, std::move(segments), floor, std::move(a), std::move(b), offset, start_a, start_b);
   if (water) comp->set_water(environment::CurrentProfile(env.current), water, c.analysis.ramp_s);
+  lines::LineOutputs outputs;
+  outputs.nodes = line.output_nodes;
+  outputs.shape = line.output_shape;
+  auto mbl = [&](const model::Segment& seg) {
+    const auto t = std::find_if(c.line_types.begin(), c.line_types.end(),
+                                [&](const auto& lt) { return lt.name == seg.type; });
+    return t->mbl_n;
+  };
+  outputs.mbl_a_n = mbl(line.segments.front());
+  outputs.mbl_b_n = mbl(line.segments.back());
+  comp->set_outputs(std::move(outputs));
   const int n = comp->unknowns();
   q0.conservativeResize(offset + n);
   q0.segment(offset, n) = comp->initial_unknowns();

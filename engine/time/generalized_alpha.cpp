@@ -1,7 +1,7 @@
 #include "engine/time/generalized_alpha.hpp"
 
-#include <chrono>
 #include <cmath>
+#include <chrono>
 #include <limits>
 #include <sstream>
 

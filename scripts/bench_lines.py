@@ -1,0 +1,112 @@
+#!/usr/bin/python3
+"""Mooring-line benchmark figures (issue 4), called by scripts/bench: the OC3 Hywind mooring
+system (campaigns/bench/oc3-moorings.yaml) with all three fairleads prescribed to move 5 m
+in surge at a 100 s period, one simulated hour at dt = 0.1 s: wall time, real-time factor,
+Newton iterations and factorisations per step, the split between assembly and solve, and the
+fairlead tension mean and amplitude of each line; then 5, 10, 40 and 80 elements per line
+for the growth of the cost and the tension error against the finest."""
+
+import json
+import os
+import re
+import subprocess
+import sys
+import tempfile
+
+import h5py
+import numpy as np
+
+LINES = ("line1", "line2", "line3")
+STEADY_FROM_S = 400.0  # after the 100 s ramp and its transient: whole periods to the end
+# MoorDyn v2.7.1 on the same system, 20 segments per line, one simulated hour, as measured on
+# this machine kind and quoted by issue 4 (not re-measured here).
+MOORDYN_FASTEST_S = 2.98  # Euler, 0.00625 s internal step, its fastest stable setting
+MOORDYN_TESTS_S = 17.4    # RK2, 0.002 s, the setting of its own test files
+
+
+def variant(base_text, elements, newton, tmp, duration=3600):
+    """The benchmark case with `elements` per line, the given `newton` keys and duration."""
+    text = re.sub(r"elements: \d+", "elements: %d" % elements, base_text)
+    text = text.replace("duration: 3600", "duration: %d" % duration)
+    if newton:
+        text = text.replace("output_interval: 0.1}", "output_interval: 0.1, newton: {%s}}" % newton)
+    path = os.path.join(tmp, "oc3-moorings-%d-%d-%s.yaml"
+                        % (elements, duration, re.sub(r"\W", "", newton or "")))
+    with open(path, "w") as f:
+        f.write(text)
+    return path
+
+
+def run(fs, case, out):
+    r = subprocess.run([fs, "run", case, "-o", out, "--quiet", "--profile"],
+                       capture_output=True, text=True, check=True)
+    profile = json.loads(r.stdout.strip().splitlines()[-1])
+    tensions = {}
+    with h5py.File(out, "r") as h5:
+        group = h5["cases"][list(h5["cases"].keys())[0]]
+        t = group["time"][:]
+        steady = t >= STEADY_FROM_S
+        for name in LINES:
+            tb = group["lines"][name]["tension_b"][:][steady]
+            tensions[name] = (tb.mean(), 0.5 * (tb.max() - tb.min()))
+    return profile, tensions
+
+
+def report(label, p, tensions):
+    steps = p["steps"]
+    print("  %-28s wall %6.2f s  RTF %6.0f x  Newton %.2f it/step  factorised %.3f /step"
+          % (label, p["wall_s"], p["simulated_s"] / p["wall_s"], p["newton_iterations"] / steps,
+             p["factorisations"] / steps))
+    print("  %-28s assembly %4.0f %%  solve %4.0f %%  other %4.0f %% of the integration"
+          % ("", 100 * p["assembly_s"] / p["integration_s"], 100 * p["solve_s"] / p["integration_s"],
+             100 * (1 - (p["assembly_s"] + p["solve_s"]) / p["integration_s"])))
+    print("  %-28s fairlead tension mean / amplitude, kN: %s" % ("", "  ".join(
+        "%s %.1f / %.2f" % (n, tensions[n][0] / 1e3, tensions[n][1] / 1e3) for n in LINES)))
+
+
+def main():
+    fs, root = sys.argv[1], sys.argv[2]
+    with open(os.path.join(root, "campaigns", "bench", "oc3-moorings.yaml")) as f:
+        base = f.read()
+    print("OC3 mooring system, 3 x 902.2 m chain, fairleads prescribed 5 m surge at 100 s,")
+    print("1 simulated hour at dt = 0.1 s, one core (campaigns/bench/oc3-moorings.yaml)")
+    with tempfile.TemporaryDirectory() as tmp:
+        results = {}
+        for n in (20, 5, 10, 40, 80):
+            results[n] = run(fs, variant(base, n, None, tmp), os.path.join(tmp, "m%d.h5" % n))
+        p20, t20 = results[20]
+        report("20 elements (tolerance 1e-8)", p20, t20)
+        loose = run(fs, variant(base, 20, "tolerance: 1.0e-6", tmp), os.path.join(tmp, "m20-loose.h5"))
+        report("20 elements (tolerance 1e-6)", *loose)
+        print("  tolerance 1e-6 against 1e-8: tension amplitude differs by %.4f %% (line1)"
+              % (100 * abs(loose[1]["line1"][1] / t20["line1"][1] - 1)))
+        rtf = p20["simulated_s"] / p20["wall_s"]
+        print("  against MoorDyn v2.7.1 (20 segments, quoted by issue 4): %.2f x its fastest stable"
+              " setting (%.2f s), %.1f x its test-file setting (%.1f s); target 1.5 x"
+              % (MOORDYN_FASTEST_S / p20["wall_s"], MOORDYN_FASTEST_S,
+                 MOORDYN_TESTS_S / p20["wall_s"], MOORDYN_TESTS_S))
+        print("  real-time factor %.0f x (target >= 1800 x)" % rtf)
+        # where the speed comes from: the same 10 simulated minutes without reusing the
+        # factorisation (full Newton), and with SuiteSparse's general sparse LU instead of the
+        # arrow solver
+        short = {k: run(fs, variant(base, 20, keys, tmp, 600), os.path.join(tmp, k + ".h5"))[0]
+                 for k, keys in (("default", None), ("full", "reuse_tangent: false"),
+                                 ("umfpack", "solver: sparse_lu"))}
+        wall = {k: v["integration_s"] for k, v in short.items()}
+        print("  10 simulated minutes: factorisation reuse saves %.1f x against full Newton"
+              " (%.2f vs %.2f factorisations/step); the arrow solver %.1f x against UMFPACK"
+              % (wall["full"] / wall["default"], short["full"]["factorisations"] / short["full"]["steps"],
+                 short["default"]["factorisations"] / short["default"]["steps"],
+                 wall["umfpack"] / wall["default"]))
+        finest = results[80][1]
+        print("  elements  wall s   RTF    it/step  cost/20-el  amplitude error vs 80 (line1, 2, 3)")
+        for n in (5, 10, 20, 40, 80):
+            p, t = results[n]
+            errs = "  ".join("%7.3f %%" % (100 * abs(t[k][1] / finest[k][1] - 1)) for k in LINES)
+            print("  %8d %7.2f %6.0f %8.2f %10.2f   %s"
+                  % (n, p["wall_s"], p["simulated_s"] / p["wall_s"], p["newton_iterations"] / p["steps"],
+                     p["wall_s"] / p20["wall_s"], errs))
+
+
+if __name__ == "__main__":
+    main()
