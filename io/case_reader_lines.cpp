@@ -94,7 +94,7 @@ model::LineEnd read_line_end(const YamlNode& e, const model::Case& c, const std:
 model::Line read_line(const YamlNode& item, const model::Case& c, const std::string& base_dir,
                       std::vector<std::string>& names) {
   item.expect_map("a line {name, end_a, end_b, segments}");
-  item.check_keys({"name", "end_a", "end_b", "segments", "outputs"});
+  item.check_keys({"name", "end_a", "end_b", "segments", "outputs", "attachments"});
   model::Line line;
   line.where = item.where();
   line.name = read_unique_name(item, names, "line");
@@ -116,6 +116,21 @@ model::Line read_line(const YamlNode& item, const model::Case& c, const std::str
     seg.elements = static_cast<int>(s.required_integer("elements", 1, "elements"));
     total_m += seg.length_m;
     line.segments.push_back(std::move(seg));
+  }
+  int total_elements = 0;
+  for (const auto& seg : line.segments) total_elements += seg.elements;
+  if (auto list = item.find("attachments")) {
+    for (const auto& a : list->items("a list of {node, mass, weight_in_water}")) {
+      a.expect_map("an attachment {node, mass, weight_in_water}");
+      a.check_keys({"node", "mass", "weight_in_water"});
+      model::NodeAttachment at;
+      at.where = a.where();
+      at.node = static_cast<int>(
+          a.at("node", "a node index (0 = end_a)").as_integer(0, "node", total_elements));
+      at.mass_kg = a.non_negative_or("mass", 0.0, "kg");
+      at.weight_in_water_n = a.number_or("weight_in_water", 0.0, "N, down positive");
+      line.attachments.push_back(at);
+    }
   }
   if (auto out = item.find("outputs")) {
     out->expect_map("a mapping {nodes, shape}");

@@ -226,8 +226,31 @@ void LineComponent::assemble(const system::State& s, system::Assembly& out) cons
     const bool position = !is_lambda(k) && k % 2 == 0;
     out.scale(offset_ + k) += position ? t_ref_ : t_ref_ * mean_element_;
   }
+  // point masses and weights: m r_tt + w e_z on the node's position rows (internal minus
+  // external); the node's acceleration is that of its unknowns (end offsets included)
+  for (const NodeLoad& p : node_loads_) {
+    const int row = offset_ + 8 * p.node;
+    core::Vec3 f(0.0, 0.0, p.weight_in_water_n);
+    if (!s.statics) f += p.mass_kg * core::Vec3(s.a(row), s.a(row + 2), s.a(row + 4));
+    out.add_residual(row, Eigen::Vector<double, 1>(f.x()));
+    out.add_residual(row + 2, Eigen::Vector<double, 1>(f.y()));
+    out.add_residual(row + 4, Eigen::Vector<double, 1>(f.z()));
+    if (!out.with_tangent() || s.statics) continue;
+    solve::BandMatrix& m = out.M.blocks[blk].band;
+    for (int i = 0; i < 3; ++i) m(8 * p.node + 2 * i, 8 * p.node + 2 * i) += p.mass_kg;
+  }
   assemble_end(end_a_, ref_a_, 0, k_a_, s, out);
   assemble_end(end_b_, ref_b_, elements(), k_b_, s, out);
+}
+
+void LineComponent::set_node_loads(std::vector<NodeLoad> loads) {
+  for (const auto& p : loads) {
+    if (p.node < 0 || p.node > elements())
+      throw std::invalid_argument("line " + name_ + ": attachment at node " +
+                                  std::to_string(p.node) + ", the line has nodes 0 to " +
+                                  std::to_string(elements()));
+  }
+  node_loads_ = std::move(loads);
 }
 
 void LineComponent::set_water(environment::CurrentProfile current,

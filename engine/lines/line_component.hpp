@@ -50,6 +50,13 @@ struct LineOutputs {
   std::optional<double> mbl_b_n;  ///< MBL of the line type at end b, N
 };
 
+/// A point mass and a point weight (or buoyancy) at a node.
+struct NodeLoad {
+  int node = 0;
+  double mass_kg = 0.0;            ///< inertia in x, y, z
+  double weight_in_water_n = 0.0;  ///< down positive, N
+};
+
 /// Where one end of a line is held.
 struct LineEndTarget {
   model::LineEndKind kind = model::LineEndKind::anchor;
@@ -81,6 +88,9 @@ class LineComponent : public system::Component {
                  std::shared_ptr<const environment::WaveField> waves, double ramp_s);
   void start(double t_s, const core::VecX& q, const core::VecX& v) override;
   void set_outputs(LineOutputs outputs) { outputs_ = std::move(outputs); }
+  /// Point masses, clump weights and buoyancy modules at nodes (node < 0 or > elements():
+  /// std::invalid_argument).
+  void set_node_loads(std::vector<NodeLoad> loads);
   const LineOutputs& outputs() const { return outputs_; }
   void begin_step(double t_n_s, double h_s, double alpha_f) override;
   void end_step(double t_s, const core::VecX& q, const core::VecX& v) override;
@@ -138,6 +148,7 @@ class LineComponent : public system::Component {
   core::Vec3 ref_a_, ref_b_;      ///< r_ref of the ends (global, m)
   core::VecX x0_;
   LineOutputs outputs_;
+  std::vector<NodeLoad> node_loads_;
   // the water (set_water) and its kinematics at the Gauss points for the current step
   environment::CurrentProfile current_;
   std::shared_ptr<const environment::WaveField> waves_;

@@ -51,15 +51,13 @@ ShapeAt shape_at(double length, double xi) {
   return s;
 }
 
-// Gauss-Legendre on [-1, 1], 6 points (Abramowitz & Stegun 25.4.30), mapped to [0, 1].
+// Gauss-Legendre on [-1, 1], 4 points (Abramowitz & Stegun 25.4.30), mapped to [0, 1].
 struct GaussRule {
   std::array<double, kGaussPoints> xi, w;
   GaussRule() {
-    const double x[3] = {0.2386191860831969086305017, 0.6612093864662645136613996,
-                         0.9324695142031520278123016};
-    const double wt[3] = {0.4679139345726910473898703, 0.3607615730481386075698335,
-                          0.1713244923791703450402961};
-    for (int k = 0; k < 3; ++k) {
+    const double x[2] = {0.3399810435848562648026658, 0.8611363115940525752239465};
+    const double wt[2] = {0.6521451548625461426269361, 0.3478548451374538573730639};
+    for (int k = 0; k < 2; ++k) {
       xi[2 * k] = 0.5 * (1 - x[k]);
       xi[2 * k + 1] = 0.5 * (1 + x[k]);
       w[2 * k] = w[2 * k + 1] = 0.5 * wt[k];

@@ -52,10 +52,12 @@
 // dynamics, never the answer, and is absent in statics.
 //
 // ---------------------------------------------------------------- quadrature
-// 6-point Gauss-Legendre (exact to degree 11). The polynomial terms (K0, K1, M with constant
-// tau) need only 4 points; 6 is taken because |r'| (in the constraint) and the drag are not
-// polynomial and the elements are long (tens of metres), as in FEAMooring. The sea-floor
-// terms are integrated exactly: 6 points on each sub-interval below the floor plane, split at
+// 4-point Gauss-Legendre (exact to degree 7): it integrates every polynomial term exactly
+// (K0, K1 and lambda r' A_l' of degree 6, M with constant tau). |r'| (in the constraint) and
+// the drag are smooth but not polynomial; FEAMooring takes 6 points for them, but 6 changed
+// no statics figure of tests/engine/lines_statics_test.cpp beyond 1e-7 relative and costs
+// half as much again in every residual. The sea-floor terms (degree 6) are integrated
+// exactly: 4 points on each sub-interval below the floor plane, split at
 // the roots of the cubic height, so quadrature does not blur the touchdown kink (the cubic
 // interpolation across it still limits the accuracy there: docs/line-model.md).
 
@@ -69,7 +71,7 @@
 namespace floatsweep::engine::lines {
 
 inline constexpr int kElementDofs = 15;  ///< unknowns per element
-inline constexpr int kGaussPoints = 6;   ///< Gauss-Legendre points per element
+inline constexpr int kGaussPoints = 4;   ///< Gauss-Legendre points per element
 
 using Vec3 = Eigen::Vector3d;
 using ElementVector = Eigen::Matrix<double, kElementDofs, 1>;

@@ -194,6 +194,14 @@ struct Segment {
   core::SourceLocation where;
 };
 
+/// A point mass, clump weight or buoyancy module at a line node.
+struct NodeAttachment {
+  int node = 0;                  ///< node index, 0 = end a
+  double mass_kg = 0.0;          ///< dry mass (inertia), kg, >= 0
+  double weight_in_water_n = 0;  ///< N, down positive (negative: a buoyancy module)
+  core::SourceLocation where;
+};
+
 struct Line {
   std::string name;
   LineEnd end_a;
@@ -202,6 +210,7 @@ struct Line {
   // outputs beyond the end tensions (case-file extension)
   std::vector<int> output_nodes;  ///< node indices (0 = end a) whose tension is recorded
   bool output_shape = false;      ///< record every node's position at each output step
+  std::vector<NodeAttachment> attachments;
   core::SourceLocation where;
 };
 

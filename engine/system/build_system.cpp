@@ -174,6 +174,10 @@ int add_line(const model::Case& c, const model::Line& line,
   outputs.mbl_a_n = mbl(line.segments.front());
   outputs.mbl_b_n = mbl(line.segments.back());
   comp->set_outputs(std::move(outputs));
+  std::vector<lines::NodeLoad> node_loads;
+  for (const auto& a : line.attachments)
+    node_loads.push_back({a.node, a.mass_kg, a.weight_in_water_n});
+  comp->set_node_loads(std::move(node_loads));
   const int n = comp->unknowns();
   q0.conservativeResize(offset + n);
   q0.segment(offset, n) = comp->initial_unknowns();
