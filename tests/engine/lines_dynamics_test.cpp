@@ -1,0 +1,719 @@
+// Dynamics of finite-element lines in the coupled system, against independent references:
+//   1. the time integrator's order: generalised-alpha is second order for every rho_inf, so
+//      the error of a line driven by a smooth prescribed end motion falls as dt^2;
+//   2. energy conservation of a free, undamped line in vacuum (kinetic + strain + gravity +
+//      end springs, computed here from the state with the Hermite interpolation written out
+//      below): its error falls as dt^2 with rho_inf = 1, and rho_inf < 1 only removes energy;
+//   3. the small-oscillation periods of a hanging chain against the closed form in Bessel
+//      functions (derived below), with a point mass at its foot because the model cannot
+//      leave a line end free;
+//   4. the public path (statics, run_time_domain, Recorder) gives the same tensions with the
+//      arrow and the sparse-LU Newton solvers.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <numbers>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "engine/analysis/recorder.hpp"
+#include "engine/analysis/statics.hpp"
+#include "engine/analysis/time_domain.hpp"
+#include "engine/lines/line_component.hpp"
+#include "engine/lines/rod_element.hpp"
+#include "engine/system/system.hpp"
+#include "engine/time/generalized_alpha.hpp"
+#include "tests/engine/case_text.hpp"
+
+namespace fs = floatsweep;
+namespace ln = fs::engine::lines;
+using fs::core::Vec3;
+using fs::core::VecX;
+
+namespace {
+
+constexpr double kGravity = 9.80665;  // the reader's default (environment.gravity)
+
+std::string num(double x) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.17g", x);
+  return buf;
+}
+
+// ---------------------------------------------------------------- state of a line
+// The layout of line_component.hpp: node n's x, x', y, y', z, z' at offset + 8 n + 0..5, its
+// lambda at + 6, element e's mid lambda at 8 e + 7; lambdas scaled by T_ref; the END node
+// positions are offsets from the end's initial point (interior nodes are absolute).
+int node_index(const ln::LineComponent& line, int node, int component) {
+  return line.offset() + 8 * node + component;
+}
+
+// Absolute position (m) of node `node`; ref_a / ref_b are the ends' initial points.
+Vec3 node_position(const ln::LineComponent& line, const VecX& q, int node, const Vec3& ref_a,
+                   const Vec3& ref_b) {
+  Vec3 r(q(node_index(line, node, 0)), q(node_index(line, node, 2)), q(node_index(line, node, 4)));
+  if (node == 0) r += ref_a;
+  if (node == line.elements()) r += ref_b;
+  return r;
+}
+
+Vec3 node_tangent(const ln::LineComponent& line, const VecX& q, int node) {
+  return {q(node_index(line, node, 1)), q(node_index(line, node, 3)), q(node_index(line, node, 5))};
+}
+
+// Cubic Hermite interpolation on an element of length le (written out here rather than taken
+// from the element): r(xi) and r'(xi) = dr/ds from the node values and tangents.
+struct Interpolated {
+  Vec3 r, r1;
+};
+Interpolated hermite(const Vec3& r0, const Vec3& t0, const Vec3& r1, const Vec3& t1, double le,
+                     double xi) {
+  const double x2 = xi * xi, x3 = x2 * xi;
+  const double h00 = 1 - 3 * x2 + 2 * x3, h10 = xi - 2 * x2 + x3, h01 = 3 * x2 - 2 * x3,
+               h11 = x3 - x2;
+  const double d00 = -6 * xi + 6 * x2, d10 = 1 - 4 * xi + 3 * x2, d01 = 6 * xi - 6 * x2,
+               d11 = 3 * x2 - 2 * xi;
+  Interpolated out;
+  out.r = h00 * r0 + le * h10 * t0 + h01 * r1 + le * h11 * t1;
+  out.r1 = (d00 * r0 + le * d10 * t0 + d01 * r1 + le * d11 * t1) / le;
+  return out;
+}
+
+// The element's quadratic lambda interpolation P_m(xi) (node 1, mid, node 2).
+std::array<double, 3> quadratic_basis(double xi) {
+  return {1 - 3 * xi + 2 * xi * xi, 4 * xi * (1 - xi), xi * (2 * xi - 1)};
+}
+
+struct Section {
+  double length_m, mass_kg_m, weight_n_m, ea_n;
+};
+
+// lambda (N) of the model's constraint for the positions in q, per element
+//   sum_g w_g P_m(xi_g) [s_g (1 - lambda_g / EA) - 1] = 0,   s = |r'|,
+// linear in the 2 ne + 1 lambdas (node n at 2 n, element mid e at 2 e + 1). The integrator
+// satisfies the constraint at the generalised-alpha intermediate point, not at the step's
+// end: this is the lambda the step-end positions carry.
+Eigen::VectorXd consistent_lambdas(const ln::LineComponent& line, const Section& sec, const VecX& q,
+                                   const Vec3& ref_a, const Vec3& ref_b) {
+  const int ne = line.elements(), nl = 2 * ne + 1;
+  const double le = sec.length_m / ne;
+  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(nl, nl);
+  Eigen::VectorXd b = Eigen::VectorXd::Zero(nl);
+  for (int k = 0; k < ne; ++k) {
+    const Vec3 ra = node_position(line, q, k, ref_a, ref_b), ta = node_tangent(line, q, k);
+    const Vec3 rb = node_position(line, q, k + 1, ref_a, ref_b), tb = node_tangent(line, q, k + 1);
+    for (int g = 0; g < ln::kGaussPoints; ++g) {
+      const double xi = ln::gauss_xi()[g], ds = ln::gauss_weights()[g] * le;
+      const double sg = hermite(ra, ta, rb, tb, le, xi).r1.norm();
+      const auto pm = quadratic_basis(xi);
+      for (int m = 0; m < 3; ++m) {
+        b(2 * k + m) += ds * pm[m] * (sg - 1);
+        for (int n = 0; n < 3; ++n) a(2 * k + m, 2 * k + n) += ds * pm[m] * pm[n] * sg / sec.ea_n;
+      }
+    }
+  }
+  return a.partialPivLu().solve(b);
+}
+
+// ---------------------------------------------------------------- energy of a line
+// Kinetic 1/2 int m |r_t|^2 ds (the consistent mass), gravity int w z ds, the end penalty
+// springs 1/2 k |r - r_target|^2 (k = kEndStiffnessFactor EA / L_e), and the strain energy.
+//
+// Strain energy. The law is T = EA e (e = |r'| - 1, T = lambda |r'|), whose energy density is
+// EA e^2 / 2. But the element imposes it WEAKLY (lambda quadratic, the constraint weighted by
+// quadratics), so the discrete line stores the mixed energy instead. With a = 1 - lambda / EA
+// and s = |r'|, the density
+//   F(s, lambda) = lambda s^2 / 2 - lambda / (2 a)
+// has dF/ds = lambda s (the element's force lambda r' . dr') and dF/dlambda = (s^2 - 1/a^2)/2,
+// which vanishes exactly where the constraint s a - 1 = 0 holds; there F = lambda s (s - 1)/2
+// = T e / 2 = EA e^2 / 2. Evaluated with the lambda of the constraint (consistent_lambdas), the
+// element's internal force is the gradient of int F ds up to terms of relative size strain x
+// (the part of F's lambda-derivative the quadratic weights miss): the strain energy of the
+// discrete model. (int EA/2 e^2 ds, which differs from it by the part of e no quadratic lambda
+// can carry, wobbles with the axial vibration by far more than the time-stepping error.)
+struct Energy {
+  double kinetic = 0, strain = 0, gravity = 0, ends = 0;
+  double naive_strain = 0;  // int EA/2 e^2 ds, for comparison only
+  double total() const { return kinetic + strain + gravity + ends; }
+  double naive_total() const { return kinetic + naive_strain + gravity + ends; }
+};
+
+// A one-segment line; its end springs pull towards ref_a and ref_b + target_b.
+Energy line_energy(const ln::LineComponent& line, const Section& sec, const VecX& q, const VecX& v,
+                   const Vec3& ref_a, const Vec3& ref_b, const Vec3& target_b) {
+  Energy e;
+  const int ne = line.elements();
+  const double le = sec.length_m / ne, ea = sec.ea_n;
+  const Vec3 zero = Vec3::Zero();
+  const Eigen::VectorXd lam = consistent_lambdas(line, sec, q, ref_a, ref_b);
+  for (int k = 0; k < ne; ++k) {
+    const Vec3 ra = node_position(line, q, k, ref_a, ref_b), ta = node_tangent(line, q, k);
+    const Vec3 rb = node_position(line, q, k + 1, ref_a, ref_b), tb = node_tangent(line, q, k + 1);
+    // rates: the end nodes' reference points do not move
+    const Vec3 va = node_position(line, v, k, zero, zero), wa = node_tangent(line, v, k);
+    const Vec3 vb = node_position(line, v, k + 1, zero, zero), wb = node_tangent(line, v, k + 1);
+    for (int g = 0; g < ln::kGaussPoints; ++g) {
+      const double xi = ln::gauss_xi()[g], ds = ln::gauss_weights()[g] * le;
+      const Interpolated p = hermite(ra, ta, rb, tb, le, xi);
+      const Interpolated u = hermite(va, wa, vb, wb, le, xi);
+      e.kinetic += 0.5 * ds * sec.mass_kg_m * u.r.squaredNorm();
+      e.gravity += ds * sec.weight_n_m * p.r.z();
+      const double sg = p.r1.norm();
+      const auto pm = quadratic_basis(xi);
+      const double l = pm[0] * lam(2 * k) + pm[1] * lam(2 * k + 1) + pm[2] * lam(2 * k + 2);
+      e.strain += ds * (0.5 * l * sg * sg - 0.5 * l / (1 - l / ea));
+      e.naive_strain += 0.5 * ds * ea * (sg - 1) * (sg - 1);
+    }
+  }
+  const double k_end = ln::kEndStiffnessFactor * ea / le;
+  e.ends += 0.5 * k_end * node_position(line, q, 0, zero, zero).squaredNorm();
+  e.ends += 0.5 * k_end * (node_position(line, q, ne, zero, zero) - target_b).squaredNorm();
+  return e;
+}
+
+// ---------------------------------------------------------------- time stepping
+fs::engine::time::StepperOptions stepper_options(const fs::model::Analysis& a) {
+  fs::engine::time::StepperOptions o;
+  o.rho_infinity = a.rho_infinity;
+  o.tolerance = a.newton_tolerance;
+  o.max_iterations = a.newton_max_iterations;
+  o.ramp_s = a.ramp_s;
+  o.reuse_tangent = a.newton_reuse_tangent;
+  return o;
+}
+
+// Integrates from (q0, v0) with step h to t_end as run_time_domain does, calling each(state)
+// after every step.
+fs::engine::time::Kinematics simulate(
+    fs::engine::system::System& sys, fs::engine::time::StepperOptions opt, const VecX& q0,
+    const VecX& v0, double h, double t_end,
+    const std::function<void(const fs::engine::time::Kinematics&)>& each = {}) {
+  fs::engine::time::GeneralizedAlpha stepper(sys, opt);
+  fs::engine::time::Kinematics s;
+  s.q = q0;
+  s.v = v0;
+  s.t_s = 0.0;
+  sys.start(0.0, s.q, s.v);
+  s.a = stepper.initial_acceleration(s.q, s.v, 0.0);
+  const long n = std::lround(t_end / h);
+  for (long i = 1; i <= n; ++i) {
+    stepper.step(s, h);
+    s.t_s = static_cast<double>(i) * h;
+    if (each) each(s);
+  }
+  return s;
+}
+
+fs::engine::analysis::StaticResult statics(const fs::engine::system::System& sys, double tol) {
+  fs::engine::analysis::StaticOptions so;
+  so.tolerance = tol;
+  return fs::engine::analysis::solve_statics(sys, sys.initial_q(), so);
+}
+
+double order(double coarse_error, double fine_error) {
+  return std::log2(coarse_error / fine_error);
+}
+
+// ---------------------------------------------------------------- 1. order in time
+// A 110 m rope from an anchor to a fairlead 100 m away, in water (drag and added mass on),
+// the fairlead moved by a prescribed harmonic a sin(2 pi t / T) (phase -90 deg) ramped in
+// over the whole run, 1/2 (1 - cos(pi t / 4 s)): the end's displacement, velocity and
+// acceleration all start at zero, so the exact solution is smooth from t = 0.
+constexpr double kRopeLength = 110.0, kRopeMass = 20.0, kRopeWeight = 120.0, kRopeEa = 2.0e7;
+
+std::string driven_rope_case(double rho_inf, double tolerance, bool reuse,
+                             const std::string& solver) {
+  return R"(floatsweep: 1
+name: driven-rope
+environment: {water_depth: 200}
+line_types:
+  - {name: rope, diameter: 0.1, mass_per_length: )" +
+         num(kRopeMass) + ", weight_in_water: " + num(kRopeWeight) + ", ea: " + num(kRopeEa) +
+         R"(,
+     cd_normal: 1.2, cd_tangential: 0.2, ca_normal: 1.0, ca_tangential: 0.1}
+lines:
+  - name: l
+    end_a: {anchor: [0, 0, -100]}
+    end_b:
+      prescribed:
+        point: [60, 0, -20]
+        harmonic: {amplitude: [3, 1.5, 1], period: 5, phase: -90}
+    segments: [{type: rope, length: )" +
+         num(kRopeLength) + R"(, elements: 10}]
+analysis:
+  type: dynamic
+  duration: 4
+  time_step: 0.04
+  ramp: 4
+  integrator: {rho_infinity: )" +
+         num(rho_inf) + "}\n  newton: {tolerance: " + num(tolerance) +
+         ", max_iterations: 60, reuse_tangent: " + (reuse ? "true" : "false") +
+         ", solver: " + solver + "}\n";
+}
+
+struct DrivenResult {
+  Vec3 mid;                   // mid node position at t_end, m
+  double tension_b;           // fairlead tension at t_end as the line reports it, N
+  double consistent_b;        // from the lambda consistent with the step-end positions, N
+  std::vector<Vec3> history;  // mid node position every 0.04 s, m
+};
+
+DrivenResult run_driven(double rho_inf, double h, double t_end) {
+  // Full Newton to 1e-9 (it lands far below). A tighter tolerance is out of reach at the
+  // finest step: the round-off of the inertia terms grows as 1 / dt^2 (2e-10 at 2.5 ms).
+  const auto c = fs::testing::case_from_yaml(driven_rope_case(rho_inf, 1e-9, false, "arrow"));
+  auto sys = fs::engine::system::build_system(c);
+  const auto eq = statics(sys, 1e-12);
+  const auto& line = *sys.lines().front();
+  const int mid = line.elements() / 2;
+  const Vec3 ref_a(0, 0, -100), ref_b(60, 0, -20);
+  DrivenResult out;
+  const long every = std::lround(0.04 / h);
+  long count = 0;
+  const auto end = simulate(sys, stepper_options(c.analysis), eq.q, VecX::Zero(sys.size()), h,
+                            t_end, [&](const fs::engine::time::Kinematics& s) {
+                              if (++count % every == 0)
+                                out.history.push_back(node_position(line, s.q, mid, ref_a, ref_b));
+                            });
+  out.mid = node_position(line, end.q, mid, ref_a, ref_b);
+  out.tension_b = line.tension_b(end.q);
+  const Section sec{kRopeLength, kRopeMass, kRopeWeight, kRopeEa};
+  const Eigen::VectorXd lam = consistent_lambdas(line, sec, end.q, ref_a, ref_b);
+  out.consistent_b = lam(lam.size() - 1) * node_tangent(line, end.q, line.elements()).norm();
+  return out;
+}
+
+TEST(LinesDynamics, DrivenLineConvergesAtSecondOrderInTime) {
+  const double t_end = 4.0, h0 = 0.04;
+  for (const double rho : {1.0, 0.8}) {
+    const DrivenResult ref = run_driven(rho, h0 / 16, t_end);
+    std::vector<double> e_pos, e_hist, e_con, e_ten;
+    for (const double h : {h0, h0 / 2, h0 / 4}) {
+      const DrivenResult r = run_driven(rho, h, t_end);
+      e_pos.push_back((r.mid - ref.mid).norm());
+      double worst = 0;
+      for (std::size_t i = 0; i < r.history.size(); ++i)
+        worst = std::max(worst, (r.history[i] - ref.history[i]).norm());
+      e_hist.push_back(worst);
+      e_con.push_back(std::abs(r.consistent_b - ref.consistent_b));
+      e_ten.push_back(std::abs(r.tension_b - ref.tension_b));
+    }
+    // The reference has its own error, (1/16)^2 of the coarsest: the expected ratios are
+    // (1 - 1/256) / (1/4 - 1/256) and (1/4 - 1/256) / (1/16 - 1/256), orders 2.02 and 2.07.
+    std::printf(
+        "[lines-dyn] order in time, rho_inf %.1f, dt %.3f/%.3f/%.3f s (reference %.4f s):\n"
+        "[lines-dyn]   mid node at 4 s: error %.3e %.3e %.3e m, orders %.3f %.3f\n"
+        "[lines-dyn]   mid node, max over 0-4 s: %.3e %.3e %.3e m, orders %.3f %.3f\n"
+        "[lines-dyn]   fairlead tension from the step-end positions: %.3e %.3e %.3e N, "
+        "orders %.3f %.3f (T %.1f N)\n"
+        "[lines-dyn]   fairlead tension as reported (step-end lambda): %.3e %.3e %.3e N, "
+        "orders %.3f %.3f\n",
+        rho, h0, h0 / 2, h0 / 4, h0 / 16, e_pos[0], e_pos[1], e_pos[2], order(e_pos[0], e_pos[1]),
+        order(e_pos[1], e_pos[2]), e_hist[0], e_hist[1], e_hist[2], order(e_hist[0], e_hist[1]),
+        order(e_hist[1], e_hist[2]), e_con[0], e_con[1], e_con[2], order(e_con[0], e_con[1]),
+        order(e_con[1], e_con[2]), ref.consistent_b, e_ten[0], e_ten[1], e_ten[2],
+        order(e_ten[0], e_ten[1]), order(e_ten[1], e_ten[2]));
+    for (const auto* e : {&e_pos, &e_hist, &e_con}) {
+      for (std::size_t i = 1; i < e->size(); ++i) {
+        const double p = order((*e)[i - 1], (*e)[i]);
+        EXPECT_GT(p, 1.8) << "rho_inf " << rho;
+        EXPECT_LT(p, 2.2) << "rho_inf " << rho;
+      }
+    }
+    // The reported tension converges too, and is the more accurate one at these steps, but
+    // not at a clean rate: lambda at the step's end is extrapolated from the intermediate
+    // point, and the unresolved axial and end-spring modes (omega dt >> 1) set its error.
+    EXPECT_LT(e_ten[1], e_ten[0]);
+    EXPECT_LT(e_ten[2], e_ten[1]);
+    // the errors stand well clear of the Newton tolerance's reach
+    EXPECT_GT(e_pos[2], 1e-7);
+  }
+}
+
+// ---------------------------------------------------------------- 2. energy
+// A 50 m chain slack between an anchor and a point 40 m away at the same depth, in vacuum
+// (no drag, no added mass, weight = m g, the line clear of the sea floor). The second end is
+// carried 10 m sideways in 2 s by a prescribed motion with zero velocity and acceleration at
+// both ends of the move (the smooth step 10 x^3 - 15 x^4 + 6 x^5) and then held: from then
+// on nothing does work on the line, and its energy (line_energy) must stay constant while it
+// swings through and out of its plane.
+constexpr double kChainMass = 10.0, kChainLength = 50.0, kChainEa = 1.0e6;
+constexpr double kDriveTime = 2.0, kDriveOffset = 10.0;
+
+double smooth_step(double x) {
+  x = std::clamp(x, 0.0, 1.0);
+  return x * x * x * (10 - 15 * x + 6 * x * x);
+}
+
+// The drive as a time series, written to a temporary file (removed by the caller).
+std::string drive_csv() {
+  const std::string path = (std::filesystem::temp_directory_path() /
+                            ("floatsweep_lines_dyn_drive_" + std::to_string(::getpid()) + ".csv"))
+                               .string();
+  std::ofstream f(path);
+  f << "time, x, y, z\n";
+  const int n = 4000;  // every 0.5 ms: linear interpolation within 2e-6 m of the smooth step
+  for (int i = 0; i <= n; ++i) {
+    const double t = kDriveTime * i / n;
+    f << num(t) << ", 0, " << num(kDriveOffset * smooth_step(t / kDriveTime)) << ", 0\n";
+  }
+  f << "1000, 0, " << num(kDriveOffset) << ", 0\n";
+  return path;
+}
+
+std::string swinging_chain_case(double rho_inf, const std::string& csv) {
+  return R"(floatsweep: 1
+name: swinging-chain
+environment: {water_depth: 500}
+line_types:
+  - {name: chain, diameter: 0.05, mass_per_length: )" +
+         num(kChainMass) + ", weight_in_water: " + num(kChainMass * kGravity) +
+         ", ea: " + num(kChainEa) + R"(}
+lines:
+  - name: l
+    end_a: {anchor: [0, 0, -50]}
+    end_b: {prescribed: {point: [40, 0, -50], time_series: )" +
+         csv + R"(}}
+    segments: [{type: chain, length: 50, elements: 10}]
+analysis:
+  type: dynamic
+  duration: 6
+  time_step: 0.04
+  integrator: {rho_infinity: )" +
+         num(rho_inf) + R"(}
+  newton: {tolerance: 1.0e-9, max_iterations: 60, reuse_tangent: false}
+)";
+}
+
+struct EnergyRun {
+  // after the drive, relative to the kinetic energy KE1 at its end: max (E - E1), max (E1 - E)
+  double max_gain = 0, max_loss = 0;
+  double final_change = 0;  // (E(t_end) - E1) / KE1
+  double naive_drift = 0;   // max |E - E1| / KE1 with the strain energy int EA/2 e^2 ds
+  double kinetic1 = 0, swing_deg = 0;
+};
+
+EnergyRun run_energy(double rho_inf, double h, double t_end) {
+  const std::string csv = drive_csv();
+  const auto c = fs::testing::case_from_yaml(swinging_chain_case(rho_inf, csv));
+  std::filesystem::remove(csv);
+  auto sys = fs::engine::system::build_system(c);
+  const auto eq = statics(sys, 1e-12);
+  const auto& line = *sys.lines().front();
+  const Vec3 ref_a(0, 0, -50), ref_b(40, 0, -50), held_b(0, kDriveOffset, 0);
+  const Section sec{kChainLength, kChainMass, kChainMass * kGravity, kChainEa};
+  const Vec3 chord = (ref_b + held_b - ref_a).normalized();
+  const Vec3 side = Vec3::UnitZ().cross(chord).normalized();
+  const int mid = line.elements() / 2;
+  EnergyRun out;
+  double e1 = 0, naive1 = 0;
+  bool started = false;
+  simulate(sys, stepper_options(c.analysis), eq.q, VecX::Zero(sys.size()), h, t_end,
+           [&](const fs::engine::time::Kinematics& s) {
+             if (s.t_s < kDriveTime - 1e-9) return;
+             const Energy en = line_energy(line, sec, s.q, s.v, ref_a, ref_b, held_b);
+             if (!started) {
+               started = true;
+               e1 = en.total();
+               naive1 = en.naive_total();
+               out.kinetic1 = en.kinetic;
+               return;
+             }
+             const double de = (en.total() - e1) / out.kinetic1;
+             out.max_gain = std::max(out.max_gain, de);
+             out.max_loss = std::max(out.max_loss, -de);
+             out.final_change = de;
+             out.naive_drift =
+                 std::max(out.naive_drift, std::abs(en.naive_total() - naive1) / out.kinetic1);
+             // the mid node's swing about the chord, out of the chord's vertical plane
+             const Vec3 r = node_position(line, s.q, mid, ref_a, ref_b) - ref_a;
+             const Vec3 off = r - r.dot(chord) * chord;
+             out.swing_deg = std::max(out.swing_deg, std::atan2(std::abs(off.dot(side)), -off.z()) *
+                                                         180 / std::numbers::pi);
+           });
+  return out;
+}
+
+TEST(LinesDynamics, FreeLineInVacuumConservesEnergyToSecondOrder) {
+  const double t_end = 6.0, h0 = 0.04;
+  std::vector<double> drift;
+  for (const double h : {h0, h0 / 2, h0 / 4}) {
+    const EnergyRun r = run_energy(1.0, h, t_end);
+    drift.push_back(std::max(r.max_gain, r.max_loss));
+    std::printf(
+        "[lines-dyn] energy, 4 s of free swing after the drive, rho_inf 1, dt %.3f s: "
+        "max |E - E1| / KE1 = %.3e (gain %.3e, loss %.3e); KE1 %.0f J, swing %.1f deg; with "
+        "int EA/2 e^2 as the strain energy: %.3e\n",
+        h, drift.back(), r.max_gain, r.max_loss, r.kinetic1, r.swing_deg, r.naive_drift);
+    EXPECT_GT(r.swing_deg, 15.0);  // a large, nonlinear swing
+  }
+  EXPECT_LT(drift[0], 1e-2);
+  for (std::size_t i = 1; i < drift.size(); ++i) {
+    const double p = order(drift[i - 1], drift[i]);
+    std::printf("[lines-dyn] energy error order %.3f\n", p);
+    EXPECT_NEAR(p, 2.0, 0.3) << drift[i - 1] << " -> " << drift[i];
+  }
+
+  // Numerical damping: rho_inf < 1 only takes energy out (of the high modes). At 0.8 the
+  // trapezoidal rule's own O(dt^2) error still shows (an excursion above E1, smaller than at
+  // rho_inf = 1); at 0.5 the dissipation dominates and the energy never rises.
+  for (const double rho : {0.8, 0.5}) {
+    const EnergyRun r = run_energy(rho, h0, t_end);
+    std::printf(
+        "[lines-dyn] energy after the drive, rho_inf %.1f, dt %.3f s: max gain %.3e, max loss "
+        "%.3e, final change %.3e (of KE1)\n",
+        rho, h0, r.max_gain, r.max_loss, r.final_change);
+    EXPECT_LT(r.max_gain, drift[0]) << "rho_inf " << rho;
+    if (rho <= 0.5) {
+      EXPECT_LT(r.max_gain, 0.01 * drift[0]);
+      EXPECT_LT(r.final_change, -0.1 * drift[0]);
+    }
+  }
+}
+
+// ---------------------------------------------------------------- 3. hanging chain
+// A uniform chain (mass mu per length, weight w = mu g) hanging from a fixed point. The model
+// cannot leave a line end free (every end is an anchor, a body point or prescribed), so the
+// foot is tied to a small body free in surge, sway and heave: a point mass M carrying a
+// downward load P = M g (its weight: the body's buoyancy is left at its default, which
+// balances its own weight, and a constant load puts it back). Closed form for small lateral
+// motion y(xi, t), xi the arc length up from the foot:
+//   mu y_tt = (T y_xi)_xi,  T = P + w xi = w (xi + a),  a = P / w,
+//   foot: M y_tt = P y_xi (xi = 0),  top: y = 0 (xi = L).
+// With z = xi + a and y = Y(z) cos(omega t): (z Y')' + beta^2 Y = 0, beta^2 = mu omega^2 / w,
+// solved by Y = A J0(2 beta sqrt z) + B Y0(2 beta sqrt z), dY/dz = -beta / sqrt z (A J1 + B Y1).
+// The top gives A J0(u_L) + B Y0(u_L) = 0 (u_L = 2 beta sqrt(L + a)), the foot
+//   M omega^2 (A J0 + B Y0)(u_a) - w beta sqrt a (A J1 + B Y1)(u_a) = 0,  u_a = 2 beta sqrt a;
+// the frequencies are the roots of their determinant. For M, a -> 0 (Y0 and Y1 unbounded at
+// 0, so B -> 0) they become J0(2 beta sqrt L) = 0: omega_n = (j_0n / 2) sqrt(g / L).
+struct HangingChain {
+  double length, mu, w, tip_mass, tip_load;
+  double a() const { return tip_load / w; }
+  double beta(double omega) const { return omega * std::sqrt(mu / w); }
+  double determinant(double omega) const {
+    const double b = beta(omega), ul = 2 * b * std::sqrt(length + a()), ua = 2 * b * std::sqrt(a());
+    const double foot_j = tip_mass * omega * omega * std::cyl_bessel_j(0.0, ua) -
+                          w * b * std::sqrt(a()) * std::cyl_bessel_j(1.0, ua);
+    const double foot_y = tip_mass * omega * omega * std::cyl_neumann(0.0, ua) -
+                          w * b * std::sqrt(a()) * std::cyl_neumann(1.0, ua);
+    return std::cyl_bessel_j(0.0, ul) * foot_y - std::cyl_neumann(0.0, ul) * foot_j;
+  }
+  // the n-th root (1-based): a scan, then bisection
+  double omega(int n) const {
+    const double scale = std::sqrt(w / (mu * length)), step = 1e-3 * scale;
+    double lo = step, f_lo = determinant(lo);
+    int found = 0;
+    for (double hi = 2 * step; hi < 20 * scale; hi += step) {
+      const double f_hi = determinant(hi);
+      if ((f_lo < 0) != (f_hi < 0) && ++found == n) {
+        for (int it = 0; it < 100; ++it) {
+          const double mid = 0.5 * (lo + hi), f_mid = determinant(mid);
+          if ((f_mid < 0) == (f_lo < 0)) {
+            lo = mid;
+          } else {
+            hi = mid;
+          }
+        }
+        return 0.5 * (lo + hi);
+      }
+      lo = hi;
+      f_lo = f_hi;
+    }
+    return std::nan("");
+  }
+  // mode shape Y at height xi above the foot and dY/dxi (A = Y0(u_L), B = -J0(u_L))
+  std::pair<double, double> shape(double omega, double xi) const {
+    const double b = beta(omega), ul = 2 * b * std::sqrt(length + a());
+    const double ca = std::cyl_neumann(0.0, ul), cb = -std::cyl_bessel_j(0.0, ul);
+    const double z = xi + a(), u = 2 * b * std::sqrt(z);
+    const double y = ca * std::cyl_bessel_j(0.0, u) + cb * std::cyl_neumann(0.0, u);
+    const double dy =
+        -b / std::sqrt(z) * (ca * std::cyl_bessel_j(1.0, u) + cb * std::cyl_neumann(1.0, u));
+    return {y, dy};
+  }
+};
+
+// n-th positive zero of J0, by bisection around McMahon's (n - 1/4) pi.
+double bessel_j0_zero(int n) {
+  const double guess = (n - 0.25) * std::numbers::pi;
+  double lo = guess - 0.5, hi = guess + 0.5;
+  const bool lo_negative = std::cyl_bessel_j(0.0, lo) < 0;
+  for (int it = 0; it < 100; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    if ((std::cyl_bessel_j(0.0, mid) < 0) == lo_negative) {
+      lo = mid;
+    } else {
+      hi = mid;
+    }
+  }
+  return 0.5 * (lo + hi);
+}
+
+TEST(LinesDynamics, HangingChainClosedFormReducesToBesselZeros) {
+  // the reference itself: a vanishing foot mass gives the free chain's j_0n / 2 sqrt(g / L)
+  const HangingChain free{10.0, 10.0, 10.0 * kGravity, 1e-9, 1e-9 * kGravity};
+  const double j[3] = {2.404825557695773, 5.520078110286311, 8.653727912911012};  // A&S 9.5
+  for (int n = 1; n <= 3; ++n) {
+    EXPECT_NEAR(bessel_j0_zero(n), j[n - 1], 1e-12);
+    const double closed = 0.5 * j[n - 1] * std::sqrt(kGravity / free.length);
+    EXPECT_NEAR(free.omega(n) / closed, 1.0, 1e-4) << "mode " << n;
+  }
+  // a heavy foot (M >> chain) tends to the simple pendulum sqrt(g / L)
+  const HangingChain heavy{10.0, 10.0, 10.0 * kGravity, 1e5, 1e5 * kGravity};
+  EXPECT_NEAR(heavy.omega(1) / std::sqrt(kGravity / heavy.length), 1.0, 1e-3);
+}
+
+constexpr double kHangingEa = 1.0e6;  // strain 1e-3 at the top: 0.05 % longer on average
+
+// The foot body starts where the chain's stretch puts it, (P L + w L^2 / 2) / EA below the
+// unstretched length. Placed at the unstretched length, the catenary start puts the lower
+// half in compression (a vertical line between points its own length apart), and statics
+// converges to a spurious, unstable equilibrium: the last element hooked back on itself in
+// compression (lambda = -2 P at the foot), which blows up in the first second of dynamics.
+// Newton to 1e-6 (relative to each row's forces): the foot's sway forces are a fraction of a
+// newton, and the round-off of its end spring (2e9 N/m) times the coordinates' last digit
+// is already 1e-8 of them.
+std::string hanging_chain_case(const HangingChain& ch, int elements) {
+  const double top = -1.0;  // near the origin: the foot body's coordinates stay small
+  const double stretch =
+      (ch.tip_load * ch.length + 0.5 * ch.w * ch.length * ch.length) / kHangingEa;
+  return R"(floatsweep: 1
+name: hanging-chain
+environment: {water_depth: 500}
+bodies:
+  - name: foot
+    mass: )" +
+         num(ch.tip_mass) +
+         R"(
+    radii_of_gyration: [0.1, 0.1, 0.1]
+    position: [0, 0, )" +
+         num(top - ch.length - stretch) + R"(, 0, 0, 0]
+    fixed_dofs: [roll, pitch, yaw]
+    loads: [{constant: [0, 0, )" +
+         num(-ch.tip_load) + R"(, 0, 0, 0]}]
+line_types:
+  - {name: chain, diameter: 0.05, mass_per_length: )" +
+         num(ch.mu) + ", weight_in_water: " + num(ch.w) + ", ea: " + num(kHangingEa) + R"(}
+lines:
+  - name: chain
+    end_a: {anchor: [0, 0, )" +
+         num(top) + R"(]}
+    end_b: {body: foot, point: [0, 0, 0]}
+    segments: [{type: chain, length: )" +
+         num(ch.length) + ", elements: " + std::to_string(elements) + R"(}]
+analysis:
+  type: dynamic
+  duration: 40
+  time_step: 0.02
+  newton: {tolerance: 1.0e-6, max_iterations: 60, reuse_tangent: false}
+)";
+}
+
+// Mean period between up-crossings of zero, linear interpolation between samples.
+double measured_period(const std::vector<double>& t, const std::vector<double>& x, int* count) {
+  std::vector<double> up;
+  for (std::size_t i = 1; i < x.size(); ++i) {
+    if (x[i - 1] < 0 && x[i] >= 0)
+      up.push_back(t[i - 1] + (t[i] - t[i - 1]) * -x[i - 1] / (x[i] - x[i - 1]));
+  }
+  *count = static_cast<int>(up.size());
+  if (up.size() < 2) return std::nan("");
+  return (up.back() - up.front()) / static_cast<double>(up.size() - 1);
+}
+
+TEST(LinesDynamics, HangingChainPeriodsMatchBesselClosedForm) {
+  // 10 m of 10 kg/m chain, nearly inextensible (EA 1e7 N: strain 1e-4 at the top), 20
+  // elements; the foot mass 5 % of the chain's.
+  const HangingChain ch{10.0, 10.0, 10.0 * kGravity, 5.0, 5.0 * kGravity};
+  const int elements = 20;
+  const auto c = fs::testing::case_from_yaml(hanging_chain_case(ch, elements));
+  for (int mode = 1; mode <= 2; ++mode) {
+    auto sys = fs::engine::system::build_system(c);
+    // the foot's heave row: its end spring (2e10 N/m) times the round-off of the body's
+    // coordinate leaves ~1e-8 of the 49 N foot load, so 1e-10 is out of reach
+    const auto eq = statics(sys, 1e-8);
+    const auto& line = *sys.lines().front();
+    const double omega = ch.omega(mode), period = 2 * std::numbers::pi / omega;
+    // start in the mode: sway velocity v_foot Y(xi) / Y(0) along the chain
+    const double v_foot = 0.02;  // m/s: an amplitude v_foot / omega of a few mm
+    const double y_foot = ch.shape(omega, 0.0).first;
+    VecX v0 = VecX::Zero(sys.size());
+    for (int n = 0; n <= line.elements(); ++n) {
+      const double xi = ch.length * (1.0 - static_cast<double>(n) / line.elements());
+      const auto [y, dy] = ch.shape(omega, xi);
+      v0(node_index(line, n, 2)) = v_foot * y / y_foot;
+      v0(node_index(line, n, 3)) = -v_foot * dy / y_foot;  // d/ds = -d/dxi
+    }
+    v0(1) = v_foot;  // the foot body's sway
+    const double h = period / 200;
+    std::vector<double> t, y;
+    simulate(sys, stepper_options(c.analysis), eq.q, v0, h, 6 * period,
+             [&](const fs::engine::time::Kinematics& s) {
+               t.push_back(s.t_s);
+               y.push_back(s.q(1) - eq.q(1));
+             });
+    int crossings = 0;
+    const double measured = measured_period(t, y, &crossings);
+    const double free_chain =
+        2 * std::numbers::pi / (0.5 * bessel_j0_zero(mode) * std::sqrt(kGravity / ch.length));
+    std::printf(
+        "[lines-dyn] hanging chain mode %d (%d elements, foot mass %.0f %% of the chain's): "
+        "period %.5f s, closed form %.5f s (error %.2e); the free chain's %.5f s\n",
+        mode, elements, 100 * ch.tip_mass / (ch.mu * ch.length), measured, period,
+        measured / period - 1, free_chain);
+    EXPECT_GE(crossings, 5);
+    EXPECT_NEAR(measured / period, 1.0, 5e-3) << "mode " << mode;
+  }
+}
+
+// ---------------------------------------------------------------- 4. solvers
+TEST(LinesDynamics, ArrowAndSparseLuGiveTheSameTensions) {
+  std::vector<std::vector<double>> tensions[2];
+  for (int k = 0; k < 2; ++k) {
+    // the case's defaults apart from the solver and a tolerance that leaves no doubt which
+    // Newton iterate ends a step: modified Newton (reuse_tangent), rho_inf 0.8
+    const auto c = fs::testing::case_from_yaml(
+        driven_rope_case(0.8, 1e-10, false, k == 0 ? "arrow" : "sparse_lu"));
+    ASSERT_EQ(c.analysis.newton_solver,
+              k == 0 ? fs::model::NewtonSolver::arrow : fs::model::NewtonSolver::sparse_lu);
+    auto sys = fs::engine::system::build_system(c);
+    fs::engine::analysis::StaticOptions so;
+    so.tolerance = 1e-11;
+    so.solver =
+        k == 0 ? fs::engine::solve::SolverKind::arrow : fs::engine::solve::SolverKind::sparse_lu;
+    const auto eq = fs::engine::analysis::solve_statics(sys, sys.initial_q(), so);
+    fs::engine::analysis::Recorder rec(sys);
+    const auto run = fs::engine::analysis::run_time_domain(sys, c.analysis, eq.q, rec);
+    ASSERT_FALSE(run.failure.has_value()) << run.failure->what();
+    for (const auto& d : rec.datasets())
+      if (d.path.rfind("lines/", 0) == 0) tensions[k].push_back(d.values);
+  }
+  ASSERT_EQ(tensions[0].size(), 2u);
+  ASSERT_EQ(tensions[1].size(), 2u);
+  double worst = 0, t_min = 1e300, t_max = 0;
+  for (std::size_t d = 0; d < 2; ++d) {
+    ASSERT_EQ(tensions[0][d].size(), tensions[1][d].size());
+    for (std::size_t i = 0; i < tensions[0][d].size(); ++i) {
+      const double a = tensions[0][d][i], b = tensions[1][d][i];
+      worst = std::max(worst, std::abs(a - b) / std::abs(a));
+      t_min = std::min(t_min, a);
+      t_max = std::max(t_max, a);
+    }
+  }
+  std::printf(
+      "[lines-dyn] arrow vs sparse_lu: %zu samples x 2 ends, tensions %.1f .. %.1f N, largest "
+      "relative difference %.2e\n",
+      tensions[0][0].size(), t_min, t_max, worst);
+  EXPECT_GT(t_max - t_min, 0.05 * t_max);  // the run is dynamic, not a constant
+  EXPECT_LT(worst, 1e-9);
+}
+
+}  // namespace
