@@ -14,6 +14,11 @@ namespace {
 // A row of K smaller than this fraction of the largest diagonal of its kind carries no
 // restoring at all (exact zeros in practice).
 constexpr double kNeutralRow = 1e-14;
+// A Newton increment this small against the coordinates' magnitudes is round-off; accepted
+// as converged only with a residual already below kRoundOffResidual (never far from
+// equilibrium).
+constexpr double kRoundOffStep = 1e-13;
+constexpr double kRoundOffResidual = 1e-6;
 
 struct Evaluation {
   system::Assembly assembly;
@@ -83,6 +88,17 @@ StaticResult solve_statics(const system::System& sys, const core::VecX& q_start,
                                  "(no restoring in this coordinate)");
     }
     const core::VecX dq = solver.solve(e.assembly.residual);
+    // A full Newton increment at the round-off of the coordinates cannot improve the residual
+    // further: the equilibrium is found as well as double precision allows (stiff lines on
+    // bodies reach ~1e-9 this way, above the 1e-10 tolerance).
+    const double relative =
+        (dq.cwiseAbs().array() / (sys.magnitudes().array() + q.cwiseAbs().array())).maxCoeff();
+    if (relative < kRoundOffStep && e.residual < kRoundOffResidual) {
+      out.q = q;
+      out.iterations = it;
+      out.scaled_residual = e.residual;
+      return out;
+    }
     // Backtracking line search on the scaled residual: far from equilibrium (a slack hawser,
     // large yaw) a full step can overshoot.
     const double r0 = e.residual;

@@ -78,6 +78,15 @@ LineComponent::LineComponent(std::string name, std::vector<LineSegmentSpec> segm
   }
 }
 
+double LineComponent::magnitude(int k) const {
+  if (is_lambda(k) || k % 2 == 1) return 1.0;
+  double v = x0_(k);
+  const int i = (k % 8) / 2;  // 0 x, 1 y, 2 z
+  if (k < 8) v += ref_a_(i);
+  if (k >= 8 * elements()) v += ref_b_(i);
+  return std::max(1.0, std::abs(v));
+}
+
 std::string LineComponent::unknown_name(int k) const {
   static const char* kNode[] = {"x", "x'", "y", "y'", "z", "z'", "lambda"};
   if (k % 8 == 7) return "element " + std::to_string(k / 8) + " lambda_mid";

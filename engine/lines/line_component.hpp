@@ -101,6 +101,10 @@ class LineComponent : public system::Component {
   double reference_tension_n() const { return t_ref_; }
   /// The line's unknowns at the catenary start, in the system's (scaled) variables.
   const core::VecX& initial_unknowns() const { return x0_; }
+  /// The size of local unknown k in absolute terms: |r| for positions (the end nodes' offsets
+  /// are small numbers but carry the round-off of the whole position), 1 for tangents and
+  /// scaled lambdas. What a Newton increment is compared with to call it round-off.
+  double magnitude(int k) const;
   /// "node 3 z'", "element 2 lambda_mid": what coordinate k (0-based, of the line) is.
   std::string unknown_name(int k) const;
 

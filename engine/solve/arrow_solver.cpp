@@ -76,6 +76,7 @@ void ArrowSolver::factor_block(const ArrowBlock& src, std::size_t k) {
     f.failure = off + *col;
     return;
   }
+  band_solve_aids(f.lu, f.pivots, f.aids);
 
   // A_k^-1 L_k, only for the body columns the line touches. First the scaled L_k and the
   // rows where it is non-zero (the line's coordinates at its connections).
@@ -114,7 +115,7 @@ void ArrowSolver::factor_block(const ArrowBlock& src, std::size_t k) {
       const int r = f.rows[static_cast<std::size_t>(q)];
       std::fill(z, z + n, 0.0);
       z[r] = 1.0;
-      banded_lu_solve(f.lu, f.pivots, z, r);
+      banded_lu_solve(f.lu, f.pivots, z, r, &f.aids);
     }
     for (const int c : f.touched) {
       double* xc = f.inv_lower.col(c).data();
@@ -132,7 +133,7 @@ void ArrowSolver::factor_block(const ArrowBlock& src, std::size_t k) {
       double* xc = f.inv_lower.col(c).data();
       int first = 0;
       while (xc[first] == 0.0) ++first;
-      banded_lu_solve(f.lu, f.pivots, xc, first);
+      banded_lu_solve(f.lu, f.pivots, xc, first, &f.aids);
     }
   }
 
@@ -237,7 +238,8 @@ core::VecX ArrowSolver::solve(const core::VecX& b) const {
 #pragma omp parallel for num_threads(threads_) schedule(dynamic) if (parallel)
   for (int k = 0; k < nblocks; ++k) {
     const BlockFactor& f = factors_[static_cast<std::size_t>(k)];
-    banded_lu_solve(f.lu, f.pivots, x.data() + shape_[static_cast<std::size_t>(k)].offset);
+    banded_lu_solve(f.lu, f.pivots, x.data() + shape_[static_cast<std::size_t>(k)].offset, 0,
+                    &f.aids);
   }
 
   if (nb_ > 0) {

@@ -16,6 +16,7 @@
 
 #include "engine/core/types.hpp"
 #include "engine/solve/arrow_matrix.hpp"
+#include "engine/solve/banded_lu.hpp"
 
 namespace floatsweep::engine::solve {
 
@@ -40,6 +41,7 @@ class ArrowSolver {
     std::vector<int> rows;        ///< line rows where L_k is non-zero
     core::MatX unit_solves;       ///< A_k^-1 e_r for those rows (when fewer than touched)
     std::vector<double> work;     ///< scratch of the banded LU
+    BandSolveAids aids;           ///< inverse diagonal and U's used bandwidth
     int failure = -1;             ///< coordinate of a failed pivot, or -1
   };
   /// Sizes the storage for a's shape; allocates only when the shape changed.

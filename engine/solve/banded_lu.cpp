@@ -75,14 +75,28 @@ std::optional<int> banded_lu_factor(BandMatrix& a, std::vector<int>& pivots) {
   return banded_lu_factor(a, pivots, work);
 }
 
-void banded_lu_solve(const BandMatrix& lu, const std::vector<int>& pivots, double* b, int first) {
+void band_solve_aids(const BandMatrix& lu, const std::vector<int>& pivots, BandSolveAids& aids) {
+  const int n = lu.size(), kv = lu.lower() + lu.upper(), ld = lu.leading();
+  aids.inverse_diagonal.resize(static_cast<std::size_t>(n));
+  int reach = 0;  // an interchange of rows j and p moves U's row j out to column p + ku
+  for (int j = 0; j < n; ++j) {
+    aids.inverse_diagonal[static_cast<std::size_t>(j)] =
+        1.0 / lu.data()[static_cast<std::size_t>(j) * ld + kv];
+    reach = std::max(reach, pivots[static_cast<std::size_t>(j)] - j);
+  }
+  aids.upper = std::min(kv, lu.upper() + reach);
+}
+
+void banded_lu_solve(const BandMatrix& lu, const std::vector<int>& pivots, double* b, int first,
+                     const BandSolveAids* aids) {
   const int n = lu.size();
   const int kl = lu.lower();
-  const int kv = kl + lu.upper();
+  const int kv_storage = kl + lu.upper();
   const int ld = lu.leading();
   const double* ab = lu.data();
   assert(static_cast<int>(pivots.size()) == n);
-  auto column = [&](int j) { return ab + static_cast<std::size_t>(j) * ld + kv - j; };
+  auto column = [&](int j) { return ab + static_cast<std::size_t>(j) * ld + kv_storage - j; };
+  const int kv = aids ? aids->upper : kv_storage;
 
   // L: interchanges and multipliers in order. A zero b[j] whose swap partner is zero too
   // changes nothing, which holds for every j + kl < first.
@@ -98,7 +112,8 @@ void banded_lu_solve(const BandMatrix& lu, const std::vector<int>& pivots, doubl
   // U (kl + ku super-diagonals), column by column from the bottom.
   for (int j = n - 1; j >= 0; --j) {
     const double* cj = column(j);
-    const double bj = b[j] / cj[j];
+    const double bj =
+        aids ? b[j] * aids->inverse_diagonal[static_cast<std::size_t>(j)] : b[j] / cj[j];
     b[j] = bj;
     if (bj == 0.0) continue;
     for (int i = std::max(0, j - kv); i < j; ++i) b[i] -= cj[i] * bj;

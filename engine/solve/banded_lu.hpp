@@ -25,10 +25,20 @@ std::optional<int> banded_lu_factor(BandMatrix& a, std::vector<int>& pivots,
 /// As above with its own scratch.
 std::optional<int> banded_lu_factor(BandMatrix& a, std::vector<int>& pivots);
 
+/// What speeds up repeated solves with one factorisation (band_solve_aids()).
+struct BandSolveAids {
+  std::vector<double> inverse_diagonal;  ///< 1 / U_jj: a multiplication instead of a division
+  int upper = 0;  ///< super-diagonals U actually uses: ku + the farthest row interchange
+};
+/// Computes the aids of a factorisation (after banded_lu_factor succeeded).
+void band_solve_aids(const BandMatrix& lu, const std::vector<int>& pivots, BandSolveAids& aids);
+
 /// Solves A x = b in place with the factors of banded_lu_factor. b[0 .. first) must be zero:
 /// the forward substitution skips them (a line's coupling to a body sits at its ends).
-void banded_lu_solve(const BandMatrix& lu, const std::vector<int>& pivots, double* b,
-                     int first = 0);
+/// With `aids` (of this factorisation) the back substitution skips the fill rows that no
+/// interchange used and multiplies by the inverse diagonal: the same x to round-off.
+void banded_lu_solve(const BandMatrix& lu, const std::vector<int>& pivots, double* b, int first = 0,
+                     const BandSolveAids* aids = nullptr);
 /// The same for nrhs right-hand sides, column r at b + r * ldb.
 void banded_lu_solve_many(const BandMatrix& lu, const std::vector<int>& pivots, double* b, int nrhs,
                           int ldb);

@@ -264,6 +264,10 @@ System build_system(const model::Case& c, const HydroLibrary& hydro) {
     offset = add_line(c, line, offset_of, offset, sys.dof_names_, sys.fixed_, sys.q0_,
                       sys.components_, sys.lines_, water);
   }
+  sys.magnitude_ = sys.q0_.cwiseAbs().cwiseMax(1.0);
+  for (const auto* l : sys.lines_) {
+    for (int k = 0; k < l->unknowns(); ++k) sys.magnitude_(l->offset() + k) = l->magnitude(k);
+  }
   return sys;
 }
 

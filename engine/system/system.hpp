@@ -32,6 +32,10 @@ class System {
   /// Initial coordinates: the bodies' positions as given in the case (m, rad), then every
   /// line's catenary start between its end points at those positions.
   const core::VecX& initial_q() const { return q0_; }
+  /// Absolute size of each coordinate (1 m or 1 rad at least): what a Newton increment is
+  /// compared with to call it round-off (a line end's small offset carries the round-off of
+  /// its whole position).
+  const core::VecX& magnitudes() const { return magnitude_; }
   /// The arrow layout of the Newton matrix: body coordinates, then one band per line.
   int body_size() const { return 6 * static_cast<int>(bodies_.size()); }
   std::vector<solve::ArrowBlockShape> block_shapes() const;
@@ -56,6 +60,7 @@ class System {
   std::vector<std::string> dof_names_;
   std::vector<bool> fixed_;
   core::VecX q0_;
+  core::VecX magnitude_;
   std::vector<std::unique_ptr<Component>> components_;
   std::vector<const bodies::BodyComponent*> bodies_;
   std::vector<const connections::Spring*> springs_;

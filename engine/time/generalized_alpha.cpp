@@ -1,7 +1,7 @@
 #include "engine/time/generalized_alpha.hpp"
 
-#include <cmath>
 #include <chrono>
+#include <cmath>
 #include <limits>
 #include <sstream>
 
@@ -158,9 +158,9 @@ int GeneralizedAlpha::step(Kinematics& s, double h) {
     }
     const core::VecX dq = solver_.solve(assembly_.residual);
     solve_s_ += std::chrono::duration<double>(Clock::now() - t0).count();
-    last_step =
-        (dq.cwiseAbs().array() / (q.cwiseAbs().array() + (q - q_n).cwiseAbs().array() + 1e-300))
-            .maxCoeff();
+    last_step = (dq.cwiseAbs().array() /
+                 (sys_.magnitudes().array() + q.cwiseAbs().array() + (q - q_n).cwiseAbs().array()))
+                    .maxCoeff();
     q -= dq;
     previous = residual;
     fresh = !options_.reuse_tangent;

@@ -3,8 +3,9 @@
 
 Usage: /usr/bin/python3 tests/cli/campaign_errors_test.py PATH/TO/floatsweep
 
-- A campaign where some cases have no static equilibrium (a Newton tolerance below what
-  double precision reaches): the other cases finish, each failure is recorded with its
+- A campaign where some cases have no static equilibrium (the shuttle pushed towards the
+  FPSO with its mooring removed: the tension-only hawser goes slack and nothing holds it):
+  the other cases finish, each failure is recorded with its
   message (in its case, in /campaign/error, in `summary`), the file is complete, exit 1;
   the same under mpirun.
 - Malformed campaigns (a path naming no item, an empty value list, an lhs without
@@ -27,8 +28,8 @@ from checks import Tally, run  # noqa: E402
 TALLY = Tally()
 check = TALLY.check
 
-FAILING = """  tolerance: {path: analysis.newton.tolerance, values: [1.0e-8, 1.0e-15]}
-  stiffness: {path: connections[hawser].stiffness, values: [1868, 3736]}
+FAILING = """  mooring: {path: connections[mooring-shuttle].stiffness, values: [2.389e5, 0]}
+  pull: {path: bodies[shuttle].loads[0].constant[0], values: [4.0e4, 5.0e4]}
 """
 
 
@@ -46,10 +47,10 @@ def failing_case(fs, tmp, launcher, label):
         ids = [text(v) for v in camp["id"][()]]
         status = [text(v) for v in camp["status"][()]]
         errors = [text(v) for v in camp["error"][()]]
-        tolerance = camp["tolerance"][()]
+        mooring = camp["mooring"][()]
         check("%s: all 4 cases recorded" % label, len(ids) == 4 and sorted(ids) == sorted(f["cases"]))
         for i, case_id in enumerate(ids):
-            failing = tolerance[i] < 1e-10
+            failing = mooring[i] == 0
             case = f["cases"][case_id]
             check("%s: %s %s" % (label, case_id, "failed" if failing else "done"),
                   status[i] == ("failed" if failing else "done") and
