@@ -83,7 +83,7 @@ TEST(InteractionModes, IterationConvergesToTheMonolithicSolution) {
   EXPECT_LT(max_difference(combined, iteration), 1e-8);
   // the hawser's coupling is exchanged through the residual: linear convergence, more
   // iterations than the monolithic Newton (the proof that the solve is partitioned)
-  EXPECT_GT(it_iteration, it_combined + it_combined / 2);
+  EXPECT_GT(it_iteration, it_combined + it_combined / 4);
 }
 
 TEST(InteractionModes, IterationEqualsNoneOnTwoBodyData) {

@@ -72,8 +72,16 @@ TEST(ExecuteMaster, EveryCaseRunsOnceAcrossLocalAndRemoteWorkers) {
   ScratchDir dir("master");
   std::vector<CaseTask> tasks;
   for (std::size_t i = 0; i < 7; ++i) tasks.push_back(quick_task(i, 20.0 + 10.0 * i));
-  // One case the engine refuses at run time (the reader accepts it): recorded as failed.
-  tasks[3].yaml += "  newton: {tolerance: 1.0e-15}\n";
+  // One case without a static equilibrium (the reader accepts it): the shuttle pushed towards
+  // the FPSO with its mooring removed, the tension-only hawser slack. Recorded as failed.
+  auto edit = [](std::string& s, const std::string& from, const std::string& to) {
+    const auto at = s.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    s.replace(at, from.size(), to);
+  };
+  edit(tasks[3].yaml, "{constant: [-5.0e4,", "{constant: [5.0e4,");
+  edit(tasks[3].yaml, "    b: {anchor: [-1390, 0, 0]}\n    stiffness: 2.389e5",
+       "    b: {anchor: [-1390, 0, 0]}\n    stiffness: 0");
   const OutputPaths paths = OutputPaths::for_index(dir.file("out.h5"));
   const OutputLock lock = prepare_output(paths, false);
   CampaignStore store(paths, layout_for(tasks));
