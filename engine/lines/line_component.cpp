@@ -279,8 +279,10 @@ void LineComponent::store_gauss_positions(const core::VecX& q) {
   }
 }
 
-void LineComponent::start(double /*t_s*/, const core::VecX& q, const core::VecX& /*v*/) {
+void LineComponent::start(double t_s, const core::VecX& q, const core::VecX& /*v*/) {
   store_gauss_positions(q);
+  // the initial acceleration already meets the current (the static state had its drag)
+  update_water(t_s);
 }
 
 void LineComponent::end_step(double /*t_s*/, const core::VecX& q, const core::VecX& /*v*/) {
@@ -288,8 +290,11 @@ void LineComponent::end_step(double /*t_s*/, const core::VecX& q, const core::Ve
 }
 
 void LineComponent::begin_step(double t_n_s, double h_s, double alpha_f) {
+  update_water(t_n_s + (1.0 - alpha_f) * h_s);
+}
+
+void LineComponent::update_water(double t) {
   if (!has_water() || gauss_at_.size() != static_cast<std::size_t>(elements())) return;
-  const double t = t_n_s + (1.0 - alpha_f) * h_s;
   const double ramp = loads::ramp_factor(t, ramp_s_);
   const bool waves = waves_ && !waves_->calm() && ramp > 0.0;
   fluid_.resize(static_cast<std::size_t>(elements()));

@@ -161,6 +161,8 @@ class LineComponent : public system::Component {
   std::vector<FluidAtGauss> fluid_;                       ///< per element, this step
   bool has_water() const { return !current_.empty() || (waves_ && !waves_->calm()); }
   void store_gauss_positions(const core::VecX& q);
+  /// The water's kinematics at the stored Gauss points at time t_s.
+  void update_water(double t_s);
 };
 
 }  // namespace floatsweep::engine::lines

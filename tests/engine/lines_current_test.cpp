@@ -7,10 +7,13 @@
 // catenary start needs, acting along the riser.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
+#include "engine/analysis/recorder.hpp"
 #include "engine/analysis/statics.hpp"
+#include "engine/analysis/time_domain.hpp"
 #include "engine/system/system.hpp"
 #include "tests/engine/case_text.hpp"
 
@@ -21,7 +24,7 @@ namespace {
 constexpr double kRho = 1025.0, kD = 0.2, kCd = 1.2, kU = 1.5;  // kg/m^3, m, -, m/s
 constexpr double kEa = 1.0e9, kL0 = 89.9, kSpan = 90.0;         // N, m (unstretched), m
 
-std::string riser(int elements) {
+std::string riser(int elements, const std::string& analysis = "analysis: {type: static}\n") {
   return R"(floatsweep: 1
 name: riser-in-current
 environment:
@@ -35,9 +38,7 @@ lines:
     end_a: {anchor: [0, 0, -100]}
     end_b: {anchor: [0, 0, -10]}
     segments: [{type: riser, length: 89.9, elements: )" +
-         std::to_string(elements) + R"(}]
-analysis: {type: static}
-)";
+         std::to_string(elements) + "}]\n" + analysis;
 }
 
 TEST(LinesCurrent, TautRiserCarriesTheMorisonDragOfAUniformCurrent) {
@@ -63,6 +64,30 @@ TEST(LinesCurrent, TautRiserCarriesTheMorisonDragOfAUniformCurrent) {
   const int mid = line->offset() + 8 * (line->elements() / 2);
   std::printf("[lines-current] mid-span deflection %.5f m, string %.5f m\n", eq.q(mid), w_string);
   EXPECT_NEAR(eq.q(mid), w_string, 2e-3 * w_string);
+}
+
+// A steady current in a dynamic run is the same drag as in statics: started from the static
+// equilibrium at rest, the riser stays there (the line moves through nothing but the
+// current, whose drag the equilibrium already balances).
+TEST(LinesCurrent, DynamicRunInASteadyCurrentStaysAtTheStaticEquilibrium) {
+  const auto c = fs::testing::case_from_yaml(
+      riser(20, "analysis: {type: dynamic, duration: 20, time_step: 0.1}\n"));
+  auto sys = fs::engine::system::build_system(c);
+  const auto eq = fs::engine::analysis::solve_statics(sys, sys.initial_q());
+  fs::engine::analysis::Recorder rec(sys);
+  const auto r = fs::engine::analysis::run_time_domain(sys, c.analysis, eq.q, rec);
+  ASSERT_FALSE(r.failure.has_value()) << r.failure->what();
+  const auto* line = sys.lines().front();
+  const double t0 = line->tension_b(eq.q);
+  double worst = 0.0;
+  for (const auto& d : rec.datasets()) {
+    if (d.path != "lines/r1/tension_b") continue;
+    for (const double t : d.values) worst = std::max(worst, std::abs(t - t0));
+  }
+  std::printf(
+      "[lines-current] dynamic run in the steady current: tension within %.3e N of %.0f N\n", worst,
+      t0);
+  EXPECT_LT(worst, 1e-6 * t0);
 }
 
 }  // namespace
