@@ -63,9 +63,11 @@ core::VecX GeneralizedAlpha::initial_acceleration(const core::VecX& q, const cor
   // Coordinates without inertia (a line's tension multipliers) are algebraic: their
   // acceleration is immaterial and is started at zero.
   std::vector<bool> held = solve::empty_rows_and_columns(assembly_.M);
+  algebraic_ = held;
   for (std::size_t i = 0; i < held.size(); ++i) held[i] = held[i] || sys_.fixed()[i];
   factored_h_ = 0.0;  // the factorisation below is of M, not of a Newton matrix
   a_previous_.resize(0);
+  q_previous_.resize(0);
   if (auto bad = solver_.factor(assembly_.M, held)) {
     throw core::NumericalError(t_s, sys_.dof_name(*bad), "no mass or inertia in this coordinate");
   }
@@ -104,6 +106,15 @@ int GeneralizedAlpha::step(Kinematics& s, double h) {
   // better start saves Newton iterations; it does not change the converged step).
   core::VecX q = q_n + h * v_n + 0.5 * h * h * a_n;
   if (a_previous_.size() == q.size() && previous_h_ == h) q += (h * h / 6.0) * (a_n - a_previous_);
+  // Unknowns without inertia (a line's lambda) have no meaningful rates: Newmark's
+  // relations give them the step-to-step mode of the constraint (theory.md section 7), which
+  // rho_inf = 1 leaves undamped; they are extrapolated linearly from their last two values.
+  if (q_previous_.size() == q.size()) {
+    for (std::size_t i = 0; i < algebraic_.size(); ++i) {
+      const auto k = static_cast<Eigen::Index>(i);
+      if (algebraic_[i]) q(k) = 2.0 * q_n(k) - q_previous_(k);
+    }
+  }
   core::VecX v(q.size()), a(q.size()), q_f(q.size()), v_f(q.size()), a_m(q.size());
   const double dv_dq = gamma / (beta * h), da_dq = 1.0 / (beta * h * h);
   double residual = 0.0, previous = std::numeric_limits<double>::infinity();
@@ -132,6 +143,7 @@ int GeneralizedAlpha::step(Kinematics& s, double h) {
     // Converged, or the increments have reached round-off and cannot improve the residual.
     if (residual <= options_.tolerance || last_step < kRoundOffStep) {
       a_previous_ = s.a;
+      q_previous_ = s.q;
       previous_h_ = h;
       s.q = q;
       s.v = v;

@@ -91,6 +91,8 @@ class GeneralizedAlpha {
   solve::LinearSolver solver_;
   double factored_h_ = 0.0;  ///< step size of the current factorisation (0: none)
   core::VecX a_previous_;    ///< acceleration at the start of the last step (predictor)
+  core::VecX q_previous_;        ///< coordinates at the start of the last step (predictor)
+  std::vector<bool> algebraic_;  ///< coordinates without inertia (initial_acceleration)
   double previous_h_ = 0.0;
   std::vector<int> block_;  ///< partition of each body coordinate (its body's index)
   long total_iterations_ = 0, total_factorisations_ = 0;
