@@ -195,9 +195,13 @@ void add_seabed(double length_m, const RodProperties& rod, const SeabedContact& 
   const double L = length_m;
   const double kd = seabed.stiffness_pa_per_m * rod.diameter_m;  // N/m per m
   const double cd = seabed.damping_pa_s_per_m * rod.diameter_m;  // N s/m per m
-  // z's Hermite unknowns (element indices of z1, z1', z2, z2')
+  // z's Hermite unknowns (element indices of z1, z1', z2, z2'), and x's and y's
   constexpr int kZ[4] = {position_index(2, 0), position_index(2, 1), position_index(2, 2),
                          position_index(2, 3)};
+  constexpr int kH[2][4] = {
+      {position_index(0, 0), position_index(0, 1), position_index(0, 2), position_index(0, 3)},
+      {position_index(1, 0), position_index(1, 1), position_index(1, 2), position_index(1, 3)}};
+  const bool friction = dynamics && seabed.friction > 0.0;
   for (const auto& [x0, x1] : contact_intervals(L, state.u, seabed.depth_m)) {
     for (int g = 0; g < kGaussPoints; ++g) {
       const double xi = x0 + (x1 - x0) * rule().xi[g];
@@ -224,14 +228,41 @@ void add_seabed(double length_m, const RodProperties& rod, const SeabedContact& 
           if (dynamics) out->damping(kZ[l], kZ[k]) += wl * cd * a[l] * a[k];
         }
       }
+      if (!friction) continue;
+      // Regularised Coulomb friction against the horizontal velocity v of the line:
+      // -mu N v / sqrt(|v|^2 + v_e^2) per metre, N = k d delta the foundation's normal force
+      double v[2] = {0.0, 0.0};
+      for (int h = 0; h < 2; ++h)
+        for (int l = 0; l < 4; ++l) v[h] += a[l] * state.u_dot(kH[h][l]);
+      const double ve = kFrictionSpeed_m_s;
+      const double s = std::sqrt(v[0] * v[0] + v[1] * v[1] + ve * ve);
+      const double mu_n = seabed.friction * kd * delta;  // N/m
+      for (int h = 0; h < 2; ++h) {
+        const double fh = wl * mu_n * v[h] / s;  // residual: + mu N v / s
+        for (int l = 0; l < 4; ++l) {
+          if (residual) (*residual)(kH[h][l]) += fh * a[l];
+          if (!out) continue;
+          out->residual_dynamic(kH[h][l]) += fh * a[l];
+          for (int k = 0; k < 4; ++k) {
+            // through N: d delta / d z_k = -A_k
+            out->stiffness_dynamic(kH[h][l], kZ[k]) -=
+                wl * seabed.friction * kd * v[h] / s * a[l] * a[k];
+            // through v: d(v_h / s) / d v_j = delta_hj / s - v_h v_j / s^3
+            for (int j = 0; j < 2; ++j) {
+              const double dg = (h == j ? 1.0 / s : 0.0) - v[h] * v[j] / (s * s * s);
+              out->damping(kH[h][l], kH[j][k]) += wl * mu_n * dg * a[l] * a[k];
+            }
+          }
+        }
+      }
     }
   }
 }
 
 ElementOutput rod_element(double length_m, const RodProperties& rod, const SeabedContact& seabed,
                           const ElementState& state, const FluidAtGauss* fluid, bool dynamics) {
-  if (seabed.friction != 0.0)
-    throw std::invalid_argument("rod element: sea-floor friction is not implemented (must be 0)");
+  if (!(seabed.friction >= 0.0))
+    throw std::invalid_argument("rod element: sea-floor friction must be >= 0");
   const double L = length_m, ea = rod.ea_n, d = rod.diameter_m, rho_w = rod.water_density_kg_m3;
   const double area = std::numbers::pi * d * d / 4;
   const double c_n = 0.5 * rho_w * d * rod.cd_normal;

@@ -43,7 +43,10 @@
 //   drag (relative velocity v = u_fluid - r_t, v_n = N v, v_t = tau tau^T v):
 //            1/2 rho_w d Cd_n |v_n| v_n + 1/2 rho_w pi d Cd_t |v_t| v_t   (MoorDyn's convention)
 //   sea floor, penetration delta = -depth - z > 0, contact width d:
-//            e_z d (k delta - c z_t)          (k Pa/m, c Pa s/m; friction not implemented)
+//            e_z d (k delta - c z_t)          (k Pa/m, c Pa s/m)
+//   sea-floor friction (dynamics), regularised Coulomb on the horizontal velocity v_h:
+//            -mu N v_h / sqrt(|v_h|^2 + v_e^2),  N = k d delta,  v_e = kFrictionSpeed_m_s
+//            (full Coulomb force above a few v_e, viscous below it; none in statics)
 // Hydrodynamic loads act per unstretched length (strain < a few per cent). Fluid kinematics
 // are given at the Gauss points and held fixed: their gradient is left out of dR/dU. The
 // floor terms act on the part of the element below the plane; the damper's force jumps at
@@ -106,13 +109,17 @@ struct RodProperties {
 RodProperties rod_properties(const model::LineType& type, double water_density_kg_m3,
                              double gravity_m_s2);
 
+/// Speed below which sea-floor friction is regularised (viscous), m/s: a hundredth of the
+/// ~1 m/s of a sliding chain's touchdown, so the Coulomb force is reached at slow drift.
+inline constexpr double kFrictionSpeed_m_s = 0.01;
+
 /// The sea floor as an elastic foundation under the plane z = -depth_m.
 struct SeabedContact {
   bool enabled = true;
   double depth_m = 0.0;             ///< water depth, m (floor at z = -depth_m)
   double stiffness_pa_per_m = 0.0;  ///< per unit contact area (diameter x length), Pa/m
   double damping_pa_s_per_m = 0.0;  ///< per unit contact area, Pa s/m
-  double friction = 0.0;            ///< Coulomb coefficient: only 0 is implemented
+  double friction = 0.0;            ///< Coulomb coefficient mu (-), >= 0
 };
 
 /// Fluid velocity (m/s) and acceleration (m/s^2) at the element's Gauss points, global axes.
@@ -163,7 +170,7 @@ std::vector<std::pair<double, double>> contact_intervals(double length_m, const 
 
 /// Evaluates one element of unstretched length length_m (> 0). fluid == nullptr: still water.
 /// dynamics == false: the dynamic residual and the damping/mass/dynamic-stiffness tangents
-/// are left zero (statics). Throws std::invalid_argument for a non-zero friction.
+/// are left zero (statics). Throws std::invalid_argument for a negative friction.
 ElementOutput rod_element(double length_m, const RodProperties& rod, const SeabedContact& seabed,
                           const ElementState& state, const FluidAtGauss* fluid = nullptr,
                           bool dynamics = true);

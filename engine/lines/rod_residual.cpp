@@ -26,8 +26,8 @@ ElementShapes::ElementShapes(double length) : length_m(length) {
 ElementVector rod_element_residual(const ElementShapes& sh, const RodProperties& rod,
                                    const SeabedContact& seabed, const ElementState& state,
                                    const FluidAtGauss* fluid, bool dynamics) {
-  if (seabed.friction != 0.0)
-    throw std::invalid_argument("rod element: sea-floor friction is not implemented (must be 0)");
+  if (!(seabed.friction >= 0.0))
+    throw std::invalid_argument("rod element: sea-floor friction must be >= 0");
   const double ea = rod.ea_n, ei = rod.ei_n_m2, d = rod.diameter_m, rho_w = rod.water_density_kg_m3;
   const double area = std::numbers::pi * d * d / 4;
   const double c_n = 0.5 * rho_w * d * rod.cd_normal;

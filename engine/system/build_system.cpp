@@ -28,10 +28,6 @@ void check_supported(const model::Case& c) {
     unsupported(c, {}, "environment.waves",
                 "waves without a hydro data set or a line (nothing for them to act on)");
   }
-  if (!c.lines.empty() && env.seabed.friction != 0.0) {
-    unsupported(c, {}, "environment.seabed.friction",
-                "sea-floor friction on lines (only friction: 0 so far)");
-  }
   if (c.analysis.wave_drift != model::WaveDrift::none &&
       env.waves.spectrum == model::WaveSpectrum::none) {
     unsupported(c, c.analysis.where, "analysis.wave_drift", "wave drift without waves");

@@ -272,9 +272,42 @@ TEST(LinesElement, RodPropertiesFromALineType) {
   EXPECT_THROW(ln::rod_properties(t, 1025, 9.80665), std::invalid_argument);
 }
 
-TEST(LinesElement, RejectsFriction) {
+// Sea-floor friction on an element sliding over the floor (its touchdown inside): dR/dU_dot
+// exact; dR/dU through the normal force only (the contact interval's moving ends carry the
+// non-polynomial friction integrand, left out as for the damper: ~1e-4 of the block).
+TEST(LinesElement, FrictionTangentsOfASlidingElement) {
+  const double L = 45.1;
+  const auto rod = chain();
+  auto sb = floor_at(320.0);
+  sb.damping_pa_s_per_m = 0;
+  sb.friction = 0.7;
+  ln::ElementState s;
+  for (int i = 0; i < 3; ++i) {
+    s.u(ln::position_index(i, 0)) = i == 2 ? -320.05 : 0.0;
+    s.u(ln::position_index(i, 2)) = i == 0 ? L : (i == 2 ? -319.95 : 0.0);
+    s.u(ln::position_index(i, 1)) = i == 0 ? 1.0 : (i == 2 ? 0.1 / L : 0.0);
+    s.u(ln::position_index(i, 3)) = s.u(ln::position_index(i, 1));
+  }
+  for (int m = 0; m < 3; ++m) s.u(ln::lambda_index(m)) = 4.0e5;
+  for (int k = 0; k < ln::kElementDofs; ++k) {
+    // sliding at (0.4, 0.2) m/s with a small spread: the velocity keeps its sign
+    s.u_dot(k) = (k % 8 == 0 ? 0.4 : (k % 8 == 2 ? 0.2 : 0.0)) + 0.01 * std::sin(1.3 * k);
+  }
+  const auto o = ln::rod_element(L, rod, sb, s, nullptr, true);
+  auto no_friction = sb;
+  no_friction.friction = 0;
+  const auto o0 = ln::rod_element(L, rod, no_friction, s, nullptr, true);
+  // the friction acts: against the motion, about mu times the weight resting on the floor
+  const ElementVector f = o.residual_dynamic - o0.residual_dynamic;
+  EXPECT_GT(f(ln::position_index(0, 0)) + f(ln::position_index(0, 2)), 0.0);
+  EXPECT_LT(row_relative_error(o.damping, fd_jacobian(L, rod, sb, s, nullptr, 1)), 1e-6);
+  const ElementMatrix kd = fd_jacobian(L, rod, sb, s, nullptr, 0, Part::dynamic_only);
+  EXPECT_LT((o.stiffness_dynamic - kd).norm(), 1e-4 * o.stiffness_dynamic.norm());
+}
+
+TEST(LinesElement, RejectsNegativeFriction) {
   ln::SeabedContact sb = floor_at(100);
-  sb.friction = 0.5;
+  sb.friction = -0.5;
   EXPECT_THROW(ln::rod_element(10, chain(), sb, ln::ElementState{}, nullptr, false),
                std::invalid_argument);
 }
