@@ -143,4 +143,52 @@ TEST(LinesSystemStatics, BodyRestoringBalancesTheLineForce) {
   expect_oc3(f, single_line(5.2 + x), false);
 }
 
+// The OC3 mooring system's surge stiffness (Jonkman 2010, NREL/TP-500-47535: K11 = 41,180 N/m
+// about the undisplaced position): the three lines, 120 degrees apart,
+// with their fairleads moved together by +-0.5 m in surge; central difference of the total
+// horizontal force they apply on the fairleads.
+std::string oc3_three_lines(double surge_m, int elements) {
+  std::string text = kHeader + "lines:\n";
+  const double pi = 3.14159265358979323846;
+  const double deg[3] = {180.0, 60.0, 300.0};
+  for (int k = 0; k < 3; ++k) {
+    const double a = deg[k] * pi / 180.0;
+    char buf[400];
+    std::snprintf(
+        buf, sizeof buf,
+        "  - name: l%d\n    end_a: {anchor: [%.6f, %.6f, -320]}\n"
+        "    end_b: {prescribed: {point: [%.6f, %.6f, -70], harmonic: {amplitude: [0, 0, 0],"
+        " period: 100}}}\n    segments: [{type: chain, length: 902.2, elements: %d}]\n",
+        k + 1, 853.87 * std::cos(a), 853.87 * std::sin(a), 5.2 * std::cos(a) + surge_m,
+        5.2 * std::sin(a), elements);
+    text += buf;
+  }
+  return text + kStatic;
+}
+
+double oc3_surge_force(double surge_m, int elements = 20) {
+  const auto sys = fs::engine::system::build_system(
+      fs::testing::case_from_yaml(oc3_three_lines(surge_m, elements)));
+  const auto res = fs::engine::analysis::solve_statics(sys, sys.initial_q());
+  double fx = 0.0;
+  for (const auto* l : sys.lines()) fx += l->force_b(res.q).x();
+  return fx;
+}
+
+TEST(LinesSystemStatics, Oc3SystemSurgeStiffnessMatchesTheDefinition) {
+  auto k11 = [](int n) { return -(oc3_surge_force(0.5, n) - oc3_surge_force(-0.5, n)) / 1.0; };
+  const double k20 = k11(20), k40 = k11(40), k80 = k11(80);
+  std::printf(
+      "[system statics] OC3 three lines: K11 %.0f / %.0f / %.0f N/m (20 / 40 / 80 "
+      "elements), definition 41,180 N/m; net Fx at rest %.3e N\n",
+      k20, k40, k80, oc3_surge_force(0.0));
+  // a 45 m element holds the touchdown, whose motion with the fairlead the stiffness is
+  // about: 20 elements are 1 % stiff, 80 meet the definition (and the engine's catenary,
+  // 41,181 N/m)
+  EXPECT_NEAR(k80, 41180.0, 1e-3 * 41180.0);
+  EXPECT_NEAR(k40, 41180.0, 3e-3 * 41180.0);
+  EXPECT_NEAR(k20, 41180.0, 2e-2 * 41180.0);
+  EXPECT_NEAR(oc3_surge_force(0.0), 0.0, 1.0);  // symmetric at rest
+}
+
 }  // namespace
