@@ -260,7 +260,7 @@ struct Analysis {
   double rho_infinity = 1.0;       ///< generalised-alpha spectral radius; 1 = trapezoidal
   double newton_tolerance = 1e-8;  ///< relative residual
   int newton_max_iterations = 25;
-  bool newton_reuse_tangent = true;  ///< modified Newton (reader default: true with lines)
+  bool newton_reuse_tangent = true;  ///< modified Newton (time/generalized_alpha.hpp)
   NewtonSolver newton_solver = NewtonSolver::arrow;
   core::SourceLocation where;
 };
