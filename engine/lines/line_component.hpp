@@ -7,7 +7,7 @@
 // system as they are; every lambda enters SCALED, as x = lambda / T_ref (T_ref the reference
 // tension of the line, N), and the constraint rows are multiplied by T_ref (N m). Without
 // that the lambda columns (N) and constraint rows (m) sit 1e6 .. 1e12 from the rest and the
-// dense solver's diagonal equilibration sees a near-singular saddle block.
+// solver's diagonal equilibration sees a near-singular saddle block.
 //
 // The END node positions enter as offsets from their target point at the initial state,
 // r_ref: the penalty force k (r - r_t) then loses no digits to the absolute coordinates

@@ -10,7 +10,7 @@
 namespace floatsweep::engine::solve {
 namespace {
 // Reciprocal condition number of the equilibrated S below which it is taken as singular
-// (as the dense solver).
+// (a few hundred times double-precision epsilon).
 constexpr double kMinRcond = 1e-13;
 // Multiply-adds of the block solves below which solve() stays serial: forking threads costs
 // more than a few microseconds of work (factor() always forks when asked, its work is ~10x).

@@ -8,7 +8,7 @@
 //   solve: y_k = A_k^-1 r_k; x_b = S^-1 (r_b - sum_k U_k y_k); x_k = y_k - A_k^-1 L_k x_b.
 // Cost linear in the number of lines and in each line's length, against the cube of the
 // whole size for a dense LU. Rows and columns are first equilibrated by the square root of
-// the diagonal's magnitude (as the dense solver): a body mixes N/m with N m/rad.
+// the diagonal's magnitude: a body mixes N/m with N m/rad.
 // Checked against SuiteSparse's UMFPACK (umfpack_solver.hpp) in tests/engine.
 
 #include <optional>

@@ -13,7 +13,7 @@
 namespace floatsweep::engine::solve {
 
 /// A pivot at most this times the largest magnitude of its column's original band counts
-/// as zero (the dense solver's reciprocal-condition threshold).
+/// as zero (about a thousand times double-precision epsilon).
 inline constexpr double kBandPivotTolerance = 1e-13;
 
 /// Factorises `a` in place. pivots[j] is the row interchanged with row j at step j.

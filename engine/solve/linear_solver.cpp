@@ -1,5 +1,7 @@
 #include "engine/solve/linear_solver.hpp"
 
+#include <algorithm>
+
 #include "engine/solve/umfpack_solver.hpp"
 
 namespace floatsweep::engine::solve {
