@@ -123,10 +123,15 @@ struct SeabedContact {
 };
 
 /// Fluid velocity (m/s) and acceleration (m/s^2) at the element's Gauss points, global axes.
-/// Value-initialised: still water.
+/// Default-constructed: still water.
 struct FluidAtGauss {
-  std::array<Vec3, kGaussPoints> velocity{};
-  std::array<Vec3, kGaussPoints> acceleration{};
+  // Eigen's vectors are not zeroed by value-initialisation: fill them explicitly
+  FluidAtGauss() {
+    velocity.fill(Vec3::Zero());
+    acceleration.fill(Vec3::Zero());
+  }
+  std::array<Vec3, kGaussPoints> velocity;
+  std::array<Vec3, kGaussPoints> acceleration;
 };
 
 /// The element's unknowns U (m, -, N), their rates and second rates.
