@@ -11,11 +11,10 @@
 #include <cstdio>
 #include <numbers>
 
-#include "engine/analysis/recorder.hpp"
 #include "engine/analysis/statics.hpp"
-#include "engine/analysis/time_domain.hpp"
 #include "engine/system/system.hpp"
 #include "tests/engine/case_text.hpp"
+#include "tests/engine/simulation.hpp"
 
 namespace fs = floatsweep;
 
@@ -83,24 +82,18 @@ lines:
     outputs: {shape: true}
 analysis: {type: dynamic, duration: 62, time_step: 0.05, newton: {tolerance: 1.0e-10}}
 )");
-  auto sys = fs::engine::system::build_system(c);
-  const auto eq = fs::engine::analysis::solve_statics(sys, sys.initial_q());
-  fs::engine::analysis::Recorder rec(sys);
-  const auto r = fs::engine::analysis::run_time_domain(sys, c.analysis, eq.q, rec);
-  EXPECT_FALSE(r.failure.has_value()) << r.failure->what();
-  const auto datasets = rec.datasets();
-  const fs::core::Dataset* shape = nullptr;
-  for (const auto& d : datasets)
-    if (d.path == "lines/l1/shape") shape = &d;
-  if (!shape) return 0.0;
-  const std::size_t nc = shape->columns();
+  const fs::testing::Simulation sim(c);
+  EXPECT_FALSE(sim.run.failure.has_value()) << sim.run.failure->what();
+  const std::vector<double> shape = sim.values("lines/l1/shape");
+  const std::size_t nc = 3 * static_cast<std::size_t>(elements + 1);  // x, y, z per node
+  if (shape.empty()) return 0.0;
   const std::size_t col = 3 * static_cast<std::size_t>(elements / 2) + 1;  // y of the mass
-  const auto& t = rec.time_s();
+  const auto& t = sim.time_s();
   // oscillation about the moved equilibrium (y_b / 2 = 0.025 m at the middle): up-crossings
   std::vector<double> up;
   for (std::size_t i = 1; i < t.size(); ++i) {
-    const double y0 = shape->values[(i - 1) * nc + col] - 0.025;
-    const double y1 = shape->values[i * nc + col] - 0.025;
+    const double y0 = shape[(i - 1) * nc + col] - 0.025;
+    const double y1 = shape[i * nc + col] - 0.025;
     if (t[i] > 2.0 && y0 < 0 && y1 >= 0)
       up.push_back(t[i - 1] + (t[i] - t[i - 1]) * -y0 / (y1 - y0));
   }

@@ -11,11 +11,10 @@
 #include <cmath>
 #include <cstdio>
 
-#include "engine/analysis/recorder.hpp"
 #include "engine/analysis/statics.hpp"
-#include "engine/analysis/time_domain.hpp"
 #include "engine/system/system.hpp"
 #include "tests/engine/case_text.hpp"
+#include "tests/engine/simulation.hpp"
 
 namespace fs = floatsweep;
 
@@ -72,18 +71,13 @@ TEST(LinesCurrent, TautRiserCarriesTheMorisonDragOfAUniformCurrent) {
 TEST(LinesCurrent, DynamicRunInASteadyCurrentStaysAtTheStaticEquilibrium) {
   const auto c = fs::testing::case_from_yaml(
       riser(20, "analysis: {type: dynamic, duration: 20, time_step: 0.1}\n"));
-  auto sys = fs::engine::system::build_system(c);
-  const auto eq = fs::engine::analysis::solve_statics(sys, sys.initial_q());
-  fs::engine::analysis::Recorder rec(sys);
-  const auto r = fs::engine::analysis::run_time_domain(sys, c.analysis, eq.q, rec);
-  ASSERT_FALSE(r.failure.has_value()) << r.failure->what();
-  const auto* line = sys.lines().front();
-  const double t0 = line->tension_b(eq.q);
+  const fs::testing::Simulation sim(c);
+  ASSERT_FALSE(sim.run.failure.has_value()) << sim.run.failure->what();
+  const double t0 = sim.sys.lines().front()->tension_b(sim.statics.q);
+  const std::vector<double> tb = sim.values("lines/r1/tension_b");
+  ASSERT_FALSE(tb.empty());
   double worst = 0.0;
-  for (const auto& d : rec.datasets()) {
-    if (d.path != "lines/r1/tension_b") continue;
-    for (const double t : d.values) worst = std::max(worst, std::abs(t - t0));
-  }
+  for (const double t : tb) worst = std::max(worst, std::abs(t - t0));
   std::printf(
       "[lines-current] dynamic run in the steady current: tension within %.3e N of %.0f N\n", worst,
       t0);

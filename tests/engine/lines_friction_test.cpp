@@ -11,12 +11,9 @@
 #include <cmath>
 #include <cstdio>
 
-#include "engine/analysis/recorder.hpp"
-#include "engine/analysis/statics.hpp"
-#include "engine/analysis/time_domain.hpp"
 #include "engine/lines/rod_element.hpp"
-#include "engine/system/system.hpp"
 #include "tests/engine/case_text.hpp"
+#include "tests/engine/simulation.hpp"
 
 namespace fs = floatsweep;
 
@@ -41,17 +38,11 @@ lines:
     segments: [{type: chain, length: 99.95, elements: 80}]
 analysis: {type: dynamic, duration: 20, time_step: 0.05}
 )");
-  auto sys = fs::engine::system::build_system(c);
-  const auto eq = fs::engine::analysis::solve_statics(sys, sys.initial_q());
-  fs::engine::analysis::Recorder rec(sys);
-  const auto r = fs::engine::analysis::run_time_domain(sys, c.analysis, eq.q, rec);
-  ASSERT_FALSE(r.failure.has_value()) << r.failure->what();
-  std::vector<double> ta, tb;
-  for (const auto& d : rec.datasets()) {
-    if (d.path == "lines/l1/tension_a") ta = d.values;
-    if (d.path == "lines/l1/tension_b") tb = d.values;
-  }
-  const auto& t = rec.time_s();
+  const fs::testing::Simulation sim(c);
+  ASSERT_FALSE(sim.run.failure.has_value()) << sim.run.failure->what();
+  const std::vector<double> ta = sim.values("lines/l1/tension_a");
+  const std::vector<double> tb = sim.values("lines/l1/tension_b");
+  const auto& t = sim.time_s();
   ASSERT_EQ(ta.size(), t.size());
   double sum = 0.0, lo = 1e300, hi = -1e300;
   int n = 0;
@@ -64,7 +55,8 @@ analysis: {type: dynamic, duration: 20, time_step: 0.05}
     ++n;
   }
   const double v = 0.5, ve = fs::engine::lines::kFrictionSpeed_m_s;
-  const double v_end = -sys.lines().front()->force_b(eq.q).z();  // the line pulls its end down
+  const double v_end =
+      -sim.sys.lines().front()->force_b(sim.statics.q).z();  // the line pulls its end down
   const double normal = 698.094 * 99.95 - 2.0 * v_end;
   const double expected = 0.5 * normal * v / std::sqrt(v * v + ve * ve);
   const double mean = sum / n;
