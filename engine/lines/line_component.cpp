@@ -69,6 +69,12 @@ LineComponent::LineComponent(std::string name, std::vector<LineSegmentSpec> segm
   k_b_ = kEndStiffnessFactor * segments_.back().rod.ea_n / length_.back();
   ref_a_ = start_a_m;
   ref_b_ = start_b_m;
+  for (int k = 0; k < kElementDofs; ++k) element_factor_(k) = is_lambda(k) ? t_ref_ : 1.0;
+  yardstick_.resize(n_);
+  for (int k = 0; k < n_; ++k) {
+    const bool position = !is_lambda(k) && k % 2 == 0;
+    yardstick_(k) = position ? t_ref_ : t_ref_ * mean_element_;
+  }
   x0_ = u0;
   for (int k = 0; k < n_; ++k)
     if (is_lambda(k)) x0_(k) /= t_ref_;
@@ -172,12 +178,25 @@ int LineComponent::block_index(const system::Assembly& out) const {
   return k;
 }
 
+void LineComponent::element_state(const system::State& s, int e, ElementState& st) const {
+  // read straight from the system state: the lambdas unscaled, the end nodes' offsets
+  // restored (internal()), without copying the whole line per evaluation
+  const int base = offset_ + 8 * e;
+  st.u = s.q.segment<kElementDofs>(base).cwiseProduct(element_factor_);
+  if (s.statics) {
+    st.u_dot.setZero();
+    st.u_ddot.setZero();
+  } else {
+    st.u_dot = s.v.segment<kElementDofs>(base).cwiseProduct(element_factor_);
+    st.u_ddot = s.a.segment<kElementDofs>(base).cwiseProduct(element_factor_);
+  }
+  for (int i = 0; i < 3; ++i) {
+    if (e == 0) st.u(2 * i) += ref_a_(i);
+    if (e == elements() - 1) st.u(8 + 2 * i) += ref_b_(i);
+  }
+}
+
 void LineComponent::assemble(const system::State& s, system::Assembly& out) const {
-  const core::VecX u = internal(s.q);
-  const core::VecX ud = s.statics ? core::VecX::Zero(n_) : internal_rate(s.v);
-  const core::VecX udd = s.statics ? core::VecX::Zero(n_) : internal_rate(s.a);
-  // system row/column factor of local unknown k: T_ref for lambda, 1 otherwise
-  auto factor = [&](int k) { return is_lambda(k) ? t_ref_ : 1.0; };
   const std::size_t blk = out.with_tangent() ? static_cast<std::size_t>(block_index(out)) : 0;
   // In statics the current drags the line at rest: the element's dynamic terms with zero
   // rates are exactly that drag (and its tangent through the line's direction).
@@ -185,11 +204,9 @@ void LineComponent::assemble(const system::State& s, system::Assembly& out) cons
   const bool dynamic_terms = !s.statics || static_current;
   const bool step_water = !s.statics && fluid_.size() == static_cast<std::size_t>(elements());
   FluidAtGauss still;
+  ElementState st;
   for (int e = 0; e < elements(); ++e) {
-    ElementState st;
-    st.u = u.segment<kElementDofs>(8 * e);
-    st.u_dot = ud.segment<kElementDofs>(8 * e);
-    st.u_ddot = udd.segment<kElementDofs>(8 * e);
+    element_state(s, e, st);
     const auto seg = static_cast<std::size_t>(segment_[e]);
     const FluidAtGauss* fluid = nullptr;
     if (step_water) fluid = &fluid_[static_cast<std::size_t>(e)];
@@ -202,28 +219,28 @@ void LineComponent::assemble(const system::State& s, system::Assembly& out) cons
     if (!out.with_tangent()) {
       ElementVector r =
           rod_element_residual(shapes_[seg], segments_[seg].rod, seabed_, st, fluid, dynamic_terms);
-      for (int i = 0; i < kElementDofs; ++i) r(i) *= factor(local + i);
-      out.add_residual(offset_ + local, r);
+      out.add_residual(offset_ + local, r.cwiseProduct(element_factor_));
       continue;
     }
     const ElementOutput el = rod_element(length_[static_cast<std::size_t>(e)], segments_[seg].rod,
                                          seabed_, st, fluid, dynamic_terms);
     ElementVector r = el.residual_static;
     if (dynamic_terms) r += el.residual_dynamic;
-    for (int i = 0; i < kElementDofs; ++i) r(i) *= factor(local + i);
-    out.add_residual(offset_ + local, r);
-    solve::BandMatrix& k = out.K.blocks[blk].band;
-    solve::BandMatrix& c = out.C.blocks[blk].band;
-    solve::BandMatrix& m = out.M.blocks[blk].band;
+    out.add_residual(offset_ + local, r.cwiseProduct(element_factor_));
+    // column by column: (local + i, local + j) for i = 0 .. 14 is contiguous band storage
     for (int j = 0; j < kElementDofs; ++j) {
+      double* kc = &out.K.blocks[blk].band(local, local + j);
+      double* cc = &out.C.blocks[blk].band(local, local + j);
+      double* mc = &out.M.blocks[blk].band(local, local + j);
+      const double fj = element_factor_(j);
       for (int i = 0; i < kElementDofs; ++i) {
-        const double f = factor(local + i) * factor(local + j);
-        k(local + i, local + j) += f * el.stiffness_static(i, j);
-        if (!dynamic_terms) continue;
-        k(local + i, local + j) += f * el.stiffness_dynamic(i, j);
+        const double f = element_factor_(i) * fj;
+        double kij = el.stiffness_static(i, j);
+        if (dynamic_terms) kij += el.stiffness_dynamic(i, j);
+        kc[i] += f * kij;
         if (s.statics) continue;
-        c(local + i, local + j) += f * el.damping(i, j);
-        m(local + i, local + j) += f * el.mass(i, j);
+        cc[i] += f * el.damping(i, j);
+        mc[i] += f * el.mass(i, j);
       }
     }
   }
@@ -231,10 +248,7 @@ void LineComponent::assemble(const system::State& s, system::Assembly& out) cons
   // straight line and the constraint rows are near zero everywhere, so |contributions| alone
   // would make the relative residual ~1; measure force rows by T_ref, moment-like (tangent)
   // and constraint rows by T_ref L_e (the constraint row then reads as a strain).
-  for (int k = 0; k < n_; ++k) {
-    const bool position = !is_lambda(k) && k % 2 == 0;
-    out.scale(offset_ + k) += position ? t_ref_ : t_ref_ * mean_element_;
-  }
+  out.scale.segment(offset_, n_) += yardstick_;
   // point masses and weights: m r_tt + w e_z on the node's position rows (internal minus
   // external); the node's acceleration is that of its unknowns (end offsets included)
   for (const NodeLoad& p : node_loads_) {

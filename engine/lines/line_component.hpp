@@ -135,6 +135,8 @@ class LineComponent : public system::Component {
   core::VecX internal_rate(const core::VecX& x) const;
   /// This line's block in the assembly's arrow matrices (checked).
   int block_index(const system::Assembly& out) const;
+  /// Element e's unknowns, rates and second rates (lambda in N) in the state s.
+  void element_state(const system::State& s, int e, ElementState& st) const;
   void assemble_end(const LineEndTarget& e, const core::Vec3& r_ref, int node, double k,
                     const system::State& s, system::Assembly& out) const;
 
@@ -151,6 +153,9 @@ class LineComponent : public system::Component {
   double k_a_ = 0.0, k_b_ = 0.0;  ///< end penalty stiffnesses, N/m
   core::Vec3 ref_a_, ref_b_;      ///< r_ref of the ends (global, m)
   core::VecX x0_;
+  /// per element unknown: its factor between system and element units (T_ref for lambda)
+  ElementVector element_factor_ = ElementVector::Ones();
+  core::VecX yardstick_;  ///< per unknown: the convergence scale of its row (assemble)
   LineOutputs outputs_;
   std::vector<NodeLoad> node_loads_;
   // the water (set_water) and its kinematics at the Gauss points for the current step

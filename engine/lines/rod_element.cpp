@@ -21,6 +21,8 @@ constexpr double kTinyStretch = 1e-12;
 constexpr double kTinySpeed = 1e-14;
 // Floor-crossing roots closer than this to an element end (in xi) are snapped to the end.
 constexpr double kEndSnap = 1e-10;
+// a root of the penetration cubic is located to this width in xi (near double round-off)
+constexpr double kRootWidth = 1e-15;
 
 struct ShapeAt {
   Shape n, n1, n2;  // r = n U, r' = n1 U, r'' = n2 U
@@ -79,23 +81,28 @@ Mat3 quadratic_drag_jacobian(double c, const Vec3& v) {
 
 }  // namespace
 
-std::vector<std::pair<double, double>> contact_intervals(double length_m, const ElementVector& u,
-                                                         double depth_m) {
+ContactIntervals contact_intervals(double length_m, const ElementVector& u, double depth_m) {
   // penetration(xi) = -depth - z(xi) as a cubic c0 + c1 xi + c2 xi^2 + c3 xi^3
   const double z1 = u(4), t1 = u(5) * length_m, z2 = u(12), t2 = u(13) * length_m;
   const double c[4] = {-depth_m - z1, -t1, -(3 * (z2 - z1) - 2 * t1 - t2),
                        -(2 * (z1 - z2) + t1 + t2)};
   auto pen = [&](double x) { return c[0] + x * (c[1] + x * (c[2] + x * c[3])); };
+  auto slope = [&](double x) { return c[1] + x * (2 * c[2] + x * 3 * c[3]); };
+  ContactIntervals out;
   // The cubic lies inside the hull of its Bezier control heights: an element clear of the
   // floor (most of a line), or wholly below it, needs no root finding.
   const double bz[4] = {z1, z1 + t1 / 3, z2 - t2 / 3, z2};
   const double lo_z = std::min(std::min(bz[0], bz[1]), std::min(bz[2], bz[3]));
   const double hi_z = std::max(std::max(bz[0], bz[1]), std::max(bz[2], bz[3]));
-  if (lo_z >= -depth_m) return {};
-  if (hi_z < -depth_m) return {{0.0, 1.0}};
+  if (lo_z >= -depth_m) return out;
+  if (hi_z < -depth_m) {
+    out.push(0.0, 1.0);
+    return out;
+  }
   // split [0, 1] at the stationary points (roots of 3 c3 x^2 + 2 c2 x + c1): pen is monotone
-  // on each piece, so each holds at most one root, found by bisection
-  std::vector<double> cuts = {0.0};
+  // on each piece, so each holds at most one root
+  double cuts[4] = {0.0};
+  int n_cuts = 1;
   const double qa = 3 * c[3], qb = 2 * c[2], qc = c[1];
   if (std::abs(qa) > 0) {
     const double disc = qb * qb - 4 * qa * qc;
@@ -104,35 +111,45 @@ std::vector<std::pair<double, double>> contact_intervals(double length_m, const 
       double ra = (-qb - sq) / (2 * qa), rb = (-qb + sq) / (2 * qa);
       if (ra > rb) std::swap(ra, rb);
       for (double rt : {ra, rb})
-        if (rt > 0 && rt < 1) cuts.push_back(rt);
+        if (rt > 0 && rt < 1) cuts[n_cuts++] = rt;
     }
   } else if (std::abs(qb) > 0) {
     const double rt = -qc / qb;
-    if (rt > 0 && rt < 1) cuts.push_back(rt);
+    if (rt > 0 && rt < 1) cuts[n_cuts++] = rt;
   }
-  cuts.push_back(1.0);
-  std::vector<double> roots = {0.0};
-  for (std::size_t k = 0; k + 1 < cuts.size(); ++k) {
+  cuts[n_cuts++] = 1.0;
+  double roots[5] = {0.0};
+  int n_roots = 1;
+  for (int k = 0; k + 1 < n_cuts; ++k) {
     double lo = cuts[k], hi = cuts[k + 1];
     const bool lo_in = pen(lo) > 0;
     if (lo_in == (pen(hi) > 0)) continue;
-    for (int it = 0; it < 60; ++it) {
-      const double mid = 0.5 * (lo + hi);
-      ((pen(mid) > 0) == lo_in ? lo : hi) = mid;
+    // Newton kept inside the shrinking bracket (bisection where it would leave it): the
+    // root to round-off in a handful of iterations instead of 60 halvings
+    double x = 0.5 * (lo + hi);
+    for (int it = 0; it < 60 && hi - lo > kRootWidth; ++it) {
+      const double f = pen(x);
+      ((f > 0) == lo_in ? lo : hi) = x;
+      const double d = slope(x);
+      const double next = d != 0.0 ? x - f / d : 0.5 * (lo + hi);
+      const double x_new = (next > lo && next < hi) ? next : 0.5 * (lo + hi);
+      if (std::abs(x_new - x) <= kRootWidth) {
+        x = x_new;
+        break;
+      }
+      x = x_new;
     }
-    const double root = 0.5 * (lo + hi);
     // a root within round-off of an end (a node exactly on the floor) is the end itself
-    if (root > kEndSnap && root < 1 - kEndSnap) roots.push_back(root);
+    if (x > kEndSnap && x < 1 - kEndSnap) roots[n_roots++] = x;
   }
-  roots.push_back(1.0);
-  std::vector<std::pair<double, double>> out;
-  for (std::size_t k = 0; k + 1 < roots.size(); ++k) {
+  roots[n_roots++] = 1.0;
+  for (int k = 0; k + 1 < n_roots; ++k) {
     const double a = roots[k], b = roots[k + 1];
     if (!(b > a) || !(pen(0.5 * (a + b)) > 0)) continue;
     if (!out.empty() && out.back().second == a)
       out.back().second = b;
     else
-      out.emplace_back(a, b);
+      out.push(a, b);
   }
   return out;
 }

@@ -66,6 +66,7 @@
 
 #include <Eigen/Dense>
 #include <array>
+#include <stdexcept>
 #include <utility>
 #include <vector>
 
@@ -168,10 +169,31 @@ Vec3 element_tangent(double length_m, const ElementVector& u, double xi);
 /// lambda (N) at xi in [0, 1].
 double element_lambda(const ElementVector& u, double xi);
 
+/// At most two parts of an element below a plane: a cubic height has at most three roots.
+/// A fixed array, not a heap vector: it is asked for in every residual evaluation.
+class ContactIntervals {
+ public:
+  using Interval = std::pair<double, double>;
+  void push(double xi0, double xi1) {
+    if (n_ == 2) throw std::logic_error("a cubic is below a plane in at most two parts");
+    parts_[static_cast<std::size_t>(n_++)] = {xi0, xi1};
+  }
+  bool empty() const { return n_ == 0; }
+  int size() const { return n_; }
+  const Interval* begin() const { return parts_.data(); }
+  const Interval* end() const { return parts_.data() + n_; }
+  const Interval& front() const { return parts_[0]; }
+  const Interval& back() const { return parts_[static_cast<std::size_t>(n_ - 1)]; }
+  Interval& back() { return parts_[static_cast<std::size_t>(n_ - 1)]; }
+
+ private:
+  std::array<Interval, 2> parts_{};
+  int n_ = 0;
+};
+
 /// The parts [xi0, xi1] of the element below the floor plane z = -depth_m (exact roots of the
 /// cubic height), in increasing order.
-std::vector<std::pair<double, double>> contact_intervals(double length_m, const ElementVector& u,
-                                                         double depth_m);
+ContactIntervals contact_intervals(double length_m, const ElementVector& u, double depth_m);
 
 /// Evaluates one element of unstretched length length_m (> 0). fluid == nullptr: still water.
 /// dynamics == false: the dynamic residual and the damping/mass/dynamic-stiffness tangents

@@ -21,11 +21,35 @@ ElementShapes::ElementShapes(double length) : length_m(length) {
     p[g] = {1 - 3 * xi + 2 * x2, 4 * xi * (1 - xi), xi * (2 * xi - 1)};
     wl[g] = gauss_weights()[g] * L;
   }
+  for (int g = 0; g < kGaussPoints; ++g) {
+    for (int l = 0; l < 4; ++l) {
+      at[l][g] = a[g][l];
+      a1t[l][g] = a1[g][l];
+      a2t[l][g] = a2[g][l];
+    }
+    for (int m = 0; m < 3; ++m) pt[m][g] = p[g][m];
+  }
 }
 
-ElementVector rod_element_residual(const ElementShapes& sh, const RodProperties& rod,
-                                   const SeabedContact& seabed, const ElementState& state,
-                                   const FluidAtGauss* fluid, bool dynamics) {
+namespace {
+constexpr int G = kGaussPoints;
+using PerGauss = std::array<double, G>;
+
+// out[g] = sum_l shape[l][g] c[l]: a field's value at every Gauss point from its 4 Hermite
+// (or 3 Lagrange) unknowns
+template <std::size_t N>
+inline void at_gauss(const std::array<PerGauss, N>& shape, const double* c, PerGauss& out) {
+  for (int g = 0; g < G; ++g) out[g] = 0.0;
+  for (std::size_t l = 0; l < N; ++l)
+    for (int g = 0; g < G; ++g) out[g] += shape[l][g] * c[l];
+}
+}  // namespace
+
+// Compiled twice (AVX2 with FMA, and the baseline), chosen when the program loads: the
+// Gauss-point loops run 4 wide where the processor can.
+__attribute__((target_clones("arch=x86-64-v3", "default"))) ElementVector rod_element_residual(
+    const ElementShapes& sh, const RodProperties& rod, const SeabedContact& seabed,
+    const ElementState& state, const FluidAtGauss* fluid, bool dynamics) {
   if (!(seabed.friction >= 0.0))
     throw std::invalid_argument("rod element: sea-floor friction must be >= 0");
   const double ea = rod.ea_n, ei = rod.ei_n_m2, d = rod.diameter_m, rho_w = rod.water_density_kg_m3;
@@ -36,74 +60,90 @@ ElementVector rod_element_residual(const ElementShapes& sh, const RodProperties&
   const double fk_n = rho_w * area * (1 + rod.ca_normal),
                fk_t = rho_w * area * (1 + rod.ca_tangential);
   const double mass = rod.mass_per_length_kg_m;
-  const double* u = state.u.data();
-  const double* ud = state.u_dot.data();
-  const double* udd = state.u_ddot.data();
-
-  ElementVector r = ElementVector::Zero();
-  for (int g = 0; g < kGaussPoints; ++g) {
-    const auto& A = sh.a[g];
-    const auto& A1 = sh.a1[g];
-    const auto& A2 = sh.a2[g];
-    // the 4 Hermite unknowns of component i: u[b + 2i], u[b + 2i + 1] for b = 0, 8
-    double r1[3], r2[3];
-    for (int i = 0; i < 3; ++i) {
-      const double* c0 = u + 2 * i;
-      const double* c1 = u + 8 + 2 * i;
-      r1[i] = A1[0] * c0[0] + A1[1] * c0[1] + A1[2] * c1[0] + A1[3] * c1[1];
-      r2[i] = A2[0] * c0[0] + A2[1] * c0[1] + A2[2] * c1[0] + A2[3] * c1[1];
+  // Gathered once: component i's 4 Hermite unknowns (u[2i], u[2i + 1], u[8 + 2i],
+  // u[9 + 2i]) and their rates; every field is then held at all Gauss points at once.
+  double x[3][4], xd[3][4], xdd[3][4];
+  for (int i = 0; i < 3; ++i) {
+    const int idx[4] = {2 * i, 2 * i + 1, 8 + 2 * i, 9 + 2 * i};
+    for (int l = 0; l < 4; ++l) {
+      x[i][l] = state.u(idx[l]);
+      xd[i][l] = state.u_dot(idx[l]);
+      xdd[i][l] = state.u_ddot(idx[l]);
     }
-    const double lam = sh.p[g][0] * u[6] + sh.p[g][1] * u[7] + sh.p[g][2] * u[14];
-    const double stretch =
-        std::max(std::sqrt(r1[0] * r1[0] + r1[1] * r1[1] + r1[2] * r1[2]), kTinyStretch);
-    const double wl = sh.wl[g];
-    // coefficients of A_l (f0), A_l' (f1), A_l'' (f2) per component: internal minus external
-    double f0[3] = {0.0, 0.0, rod.wet_weight_n_m}, f1[3], f2[3];
-    for (int i = 0; i < 3; ++i) {
-      f1[i] = lam * r1[i];
-      f2[i] = ei * r2[i];
+  }
+  const double lam_nodes[3] = {state.u(6), state.u(7), state.u(14)};
+  PerGauss r1[3], lam, stretch;
+  for (int i = 0; i < 3; ++i) at_gauss(sh.a1t, x[i], r1[i]);
+  at_gauss(sh.pt, lam_nodes, lam);
+  for (int g = 0; g < G; ++g) {
+    stretch[g] = std::max(
+        std::sqrt(r1[0][g] * r1[0][g] + r1[1][g] * r1[1][g] + r1[2][g] * r1[2][g]), kTinyStretch);
+  }
+  // weighted coefficients of A_l (w0), A_l' (w1), A_l'' (w2) per component: internal minus
+  // external
+  PerGauss w0[3], w1[3], w2[3] = {};
+  for (int i = 0; i < 3; ++i) {
+    for (int g = 0; g < G; ++g) {
+      w0[i][g] = i == 2 ? rod.wet_weight_n_m : 0.0;
+      w1[i][g] = sh.wl[g] * lam[g] * r1[i][g];
     }
-    if (dynamics) {
-      const double tau[3] = {r1[0] / stretch, r1[1] / stretch, r1[2] / stretch};
-      double rt[3], rtt[3];
-      for (int i = 0; i < 3; ++i) {
-        const int i0 = 2 * i, i1 = 8 + 2 * i;
-        rt[i] = A[0] * ud[i0] + A[1] * ud[i0 + 1] + A[2] * ud[i1] + A[3] * ud[i1 + 1];
-        rtt[i] = A[0] * udd[i0] + A[1] * udd[i0 + 1] + A[2] * udd[i1] + A[3] * udd[i1 + 1];
+  }
+  if (ei != 0.0) {
+    for (int i = 0; i < 3; ++i) {
+      at_gauss(sh.a2t, x[i], w2[i]);
+      for (int g = 0; g < G; ++g) w2[i][g] *= sh.wl[g] * ei;
+    }
+  }
+  if (dynamics) {
+    PerGauss tau[3], rtt[3], v[3], af[3];
+    for (int i = 0; i < 3; ++i) {
+      at_gauss(sh.at, xd[i], v[i]);  // r_t, then the relative velocity
+      at_gauss(sh.at, xdd[i], rtt[i]);
+      for (int g = 0; g < G; ++g) {
+        tau[i][g] = r1[i][g] / stretch[g];
+        v[i][g] = (fluid ? fluid->velocity[static_cast<std::size_t>(g)](i) : 0.0) - v[i][g];
+        af[i][g] = fluid ? fluid->acceleration[static_cast<std::size_t>(g)](i) : 0.0;
       }
-      double v[3], af[3] = {0.0, 0.0, 0.0};
-      for (int i = 0; i < 3; ++i) {
-        v[i] = (fluid ? fluid->velocity[g](i) : 0.0) - rt[i];
-        if (fluid) af[i] = fluid->acceleration[g](i);
-      }
-      const double t_rtt = tau[0] * rtt[0] + tau[1] * rtt[1] + tau[2] * rtt[2];
-      const double t_af = tau[0] * af[0] + tau[1] * af[1] + tau[2] * af[2];
-      const double vt = tau[0] * v[0] + tau[1] * v[1] + tau[2] * v[2];
-      double vn[3];
-      for (int i = 0; i < 3; ++i) vn[i] = v[i] - vt * tau[i];
+    }
+    for (int g = 0; g < G; ++g) {
+      const double t_rtt = tau[0][g] * rtt[0][g] + tau[1][g] * rtt[1][g] + tau[2][g] * rtt[2][g];
+      const double t_af = tau[0][g] * af[0][g] + tau[1][g] * af[1][g] + tau[2][g] * af[2][g];
+      const double vt = tau[0][g] * v[0][g] + tau[1][g] * v[1][g] + tau[2][g] * v[2][g];
+      const double vn[3] = {v[0][g] - vt * tau[0][g], v[1][g] - vt * tau[1][g],
+                            v[2][g] - vt * tau[2][g]};
       const double vn_abs = std::sqrt(vn[0] * vn[0] + vn[1] * vn[1] + vn[2] * vn[2]);
+      // M r_tt with M = m I + ma_n (I - tt) + ma_t tt, minus Froude-Krylov + added mass of
+      // the fluid's acceleration, minus drag; `along` gathers the terms along tau
+      const double along = (ma_t - ma_n) * t_rtt + (fk_n - fk_t) * t_af - c_t * std::abs(vt) * vt;
       for (int i = 0; i < 3; ++i) {
-        // M r_tt with M = m I + ma_n (I - tt) + ma_t tt, minus Froude-Krylov + added mass of
-        // the fluid's acceleration, minus drag
-        const double inertia = (mass + ma_n) * rtt[i] + (ma_t - ma_n) * tau[i] * t_rtt;
-        const double fluid_inertia = fk_n * (af[i] - t_af * tau[i]) + fk_t * t_af * tau[i];
-        const double drag = c_n * vn_abs * vn[i] + c_t * std::abs(vt) * vt * tau[i];
-        f0[i] += inertia - fluid_inertia - drag;
+        w0[i][g] +=
+            (mass + ma_n) * rtt[i][g] - fk_n * af[i][g] - c_n * vn_abs * vn[i] + along * tau[i][g];
       }
     }
-    for (int i = 0; i < 3; ++i) {
-      double* c0 = r.data() + 2 * i;
-      double* c1 = r.data() + 8 + 2 * i;
-      const double w0 = wl * f0[i], w1 = wl * f1[i], w2 = wl * f2[i];
-      c0[0] += w0 * A[0] + w1 * A1[0] + w2 * A2[0];
-      c0[1] += w0 * A[1] + w1 * A1[1] + w2 * A2[1];
-      c1[0] += w0 * A[2] + w1 * A1[2] + w2 * A2[2];
-      c1[1] += w0 * A[3] + w1 * A1[3] + w2 * A2[3];
+  }
+  ElementVector r;
+  for (int i = 0; i < 3; ++i) {
+    double res[4];
+    for (int l = 0; l < 4; ++l) {
+      double sum = 0.0;
+      for (int g = 0; g < G; ++g) {
+        sum += sh.wl[g] * w0[i][g] * sh.at[l][g] + w1[i][g] * sh.a1t[l][g];
+        if (ei != 0.0) sum += w2[i][g] * sh.a2t[l][g];
+      }
+      res[l] = sum;
     }
-    const double gv = wl * (stretch * (1 - lam / ea) - 1);
-    r(6) += gv * sh.p[g][0];
-    r(7) += gv * sh.p[g][1];
-    r(14) += gv * sh.p[g][2];
+    r(2 * i) = res[0];
+    r(2 * i + 1) = res[1];
+    r(8 + 2 * i) = res[2];
+    r(9 + 2 * i) = res[3];
+  }
+  PerGauss gv;
+  for (int g = 0; g < G; ++g) gv[g] = sh.wl[g] * (stretch[g] * (1 - lam[g] / ea) - 1);
+  const int lam_rows[3] = {6, 7, 14};
+  for (int m = 0; m < 3; ++m) {
+    double sum = 0.0;
+    for (int g = 0; g < G; ++g) sum += gv[g] * sh.pt[m][g];
+    r(lam_rows[m]) = sum;
   }
   if (seabed.enabled) add_seabed(sh.length_m, rod, seabed, state, dynamics, nullptr, &r);
   return r;

@@ -18,6 +18,10 @@ struct ElementShapes {
   std::array<std::array<double, 4>, kGaussPoints> a, a1, a2;  ///< A_l, A_l', A_l'' (1, 1/m, 1/m^2)
   std::array<std::array<double, 3>, kGaussPoints> p;          ///< P_m
   std::array<double, kGaussPoints> wl;                        ///< Gauss weight x L, m
+  // The same by shape function, then Gauss point ([l][g]): the residual kernel works on all
+  // Gauss points at once, a loop the compiler turns into vector instructions.
+  std::array<std::array<double, kGaussPoints>, 4> at, a1t, a2t;
+  std::array<std::array<double, kGaussPoints>, 3> pt;
 };
 
 /// residual_static + residual_dynamic of rod_element (only the static part when

@@ -87,8 +87,18 @@ void band_solve_aids(const BandMatrix& lu, const std::vector<int>& pivots, BandS
   aids.upper = std::min(kv, lu.upper() + reach);
 }
 
-void banded_lu_solve(const BandMatrix& lu, const std::vector<int>& pivots, double* b, int first,
-                     const BandSolveAids* aids) {
+namespace {
+// y[0 .. n) -= a * x[0 .. n): the inner loop of both substitutions, on storage that does
+// not overlap (a column of the factors, a piece of the right-hand side)
+inline void subtract_scaled(double* __restrict y, const double* __restrict x, double a, int n) {
+  for (int i = 0; i < n; ++i) y[i] -= x[i] * a;
+}
+}  // namespace
+
+// Compiled for AVX2 and the baseline, chosen when the program loads (rod_residual.cpp).
+__attribute__((target_clones("arch=x86-64-v3", "default"))) void banded_lu_solve(
+    const BandMatrix& lu, const std::vector<int>& pivots, double* b, int first,
+    const BandSolveAids* aids) {
   const int n = lu.size();
   const int kl = lu.lower();
   const int kv_storage = kl + lu.upper();
@@ -105,9 +115,8 @@ void banded_lu_solve(const BandMatrix& lu, const std::vector<int>& pivots, doubl
     if (p != j) std::swap(b[j], b[p]);
     const double bj = b[j];
     if (bj == 0.0) continue;
-    const double* cj = column(j);
     const int i1 = std::min(n - 1, j + kl);
-    for (int i = j + 1; i <= i1; ++i) b[i] -= cj[i] * bj;
+    subtract_scaled(b + j + 1, column(j) + j + 1, bj, i1 - j);
   }
   // U (kl + ku super-diagonals), column by column from the bottom.
   for (int j = n - 1; j >= 0; --j) {
@@ -116,7 +125,8 @@ void banded_lu_solve(const BandMatrix& lu, const std::vector<int>& pivots, doubl
         aids ? b[j] * aids->inverse_diagonal[static_cast<std::size_t>(j)] : b[j] / cj[j];
     b[j] = bj;
     if (bj == 0.0) continue;
-    for (int i = std::max(0, j - kv); i < j; ++i) b[i] -= cj[i] * bj;
+    const int i0 = std::max(0, j - kv);
+    subtract_scaled(b + i0, cj + i0, bj, j - i0);
   }
 }
 
