@@ -91,11 +91,50 @@ CsvTable read_coefficient_table(const YamlNode& node, const std::string& base_di
   return t;
 }
 
+// Morison strips along the body's z axis (a spar's current load): at least one
+// {z_top, z_bottom, diameter, cd}, z_top above z_bottom; `centre` is the axis's [x, y].
+void read_morison_strips(const YamlNode& node, model::HullLoad& h) {
+  node.check_keys({"model", "strips", "centre"}, "(keys of the morison model)");
+  const YamlNode list = node.at("strips", "a list of {z_top, z_bottom, diameter, cd}");
+  const std::string what = "a list of strips {z_top, z_bottom, diameter, cd}";
+  const auto items = list.items(what);
+  if (items.empty()) list.fail(what + ", at least one", "an empty list");
+  for (const auto& item : items) {
+    item.expect_map("a strip {z_top, z_bottom, diameter, cd}");
+    item.check_keys({"z_top", "z_bottom", "diameter", "cd"}, "(keys of a Morison strip)");
+    model::MorisonStrip s;
+    s.z_top_m = item.required_number("z_top", "m, body axes");
+    s.z_bottom_m = item.required_number("z_bottom", "m, body axes");
+    if (!(s.z_bottom_m < s.z_top_m))
+      item.at("z_bottom")
+          .fail("a number below z_top = " + format_number(s.z_top_m) + " (m, body axes)");
+    s.diameter_m = item.required_positive("diameter", "m");
+    s.cd = item.required_non_negative("cd", "normal drag coefficient");
+    h.strips.push_back(s);
+  }
+  if (auto c = node.find("centre")) {
+    const auto xy = c->as_numbers(2, "m, body axes [x, y] of the strips' axis");
+    h.centre_m = Vec3(xy[0], xy[1], 0.0);
+  }
+}
+
 model::HullLoad read_hull_load(const YamlNode& node, bool wind, const std::string& base_dir) {
-  node.expect_map("a mapping {model: table | coefficient, ...}");
+  node.expect_map(wind ? "a mapping {model: table | coefficient, ...}"
+                       : "a mapping {model: table | coefficient | morison, ...}");
   model::HullLoad h;
-  static const std::vector<std::string> models = {"table", "coefficient"};
-  const std::size_t m = node.required_enum("model", models);
+  static const std::vector<std::string> wind_models = {"table", "coefficient"};
+  static const std::vector<std::string> current_models = {"table", "coefficient", "morison"};
+  if (auto mn = node.find("model");
+      wind && mn && mn->is_scalar() && mn->raw().Scalar() == "morison")
+    mn->fail(
+        "table or coefficient (Morison strips carry current loads only; wind on strips is "
+        "not offered)");
+  const std::size_t m = node.required_enum("model", wind ? wind_models : current_models);
+  if (m == 2) {
+    h.model = model::HullLoadModel::morison;
+    read_morison_strips(node, h);
+    return h;
+  }
   if (m == 1) {
     h.model = model::HullLoadModel::coefficient;
     // `cw` is the contract's spelling for wind; `coefficient` works for both.

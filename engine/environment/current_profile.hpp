@@ -25,6 +25,8 @@ class CurrentProfile {
   /// along the heading (towards which the current flows, CCW from +x).
   core::Vec3 velocity(double z_m) const;
 
+  /// The profile's depths (m, positive down, strictly increasing): where its slope changes.
+  const std::vector<double>& depths_m() const { return depths_m_; }
   /// True without points (no current).
   bool empty() const { return depths_m_.empty(); }
   /// Direction towards which the current flows, degrees CCW from +x.

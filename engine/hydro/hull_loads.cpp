@@ -6,6 +6,7 @@
 
 #include "engine/bodies/kinematics.hpp"
 #include "engine/bodies/rigid_body.hpp"
+#include "engine/hydro/morison_strips.hpp"
 
 namespace floatsweep::engine::hydro {
 namespace {
@@ -61,7 +62,9 @@ HullLoadComponent::HullLoadComponent(std::string name, int offset, const model::
   if (wind_.model != model::HullLoadModel::none && env.wind.spectrum != model::WindSpectrum::none) {
     wind_record_.emplace(env.wind);
   }
-  if (current_.model != model::HullLoadModel::none && !env.current.profile.empty()) {
+  // Morison strips drag on the body's own motion in still water too (an empty profile).
+  if (current_.model == model::HullLoadModel::morison ||
+      (current_.model != model::HullLoadModel::none && !env.current.profile.empty())) {
     current_profile_.emplace(env.current);
   }
 }
@@ -93,7 +96,11 @@ core::Vec6 HullLoadComponent::generalised_load(const core::Vec6& q, const core::
     const double b = wind_record_->heading_deg() / kDeg;
     add(wind_, true, rho_air_, core::Vec3(speed * std::cos(b), speed * std::sin(b), 0.0));
   }
-  if (current_profile_) add(current_, false, rho_water_, current_profile_->velocity(0.0));
+  if (current_.model == model::HullLoadModel::morison) {
+    wrench += morison_strip_wrench(current_, pose, nu, *current_profile_, rho_water_);
+  } else if (current_profile_) {
+    add(current_, false, rho_water_, current_profile_->velocity(0.0));
+  }
   return j.transpose() * wrench;
 }
 
@@ -103,7 +110,10 @@ void HullLoadComponent::assemble(const system::State& s, system::Assembly& out) 
   const core::Vec6 f = generalised_load(q, v, s.t_s, s.ramp, s.statics);
   out.add_residual(offset_, -f);
   if (!out.with_tangent()) return;
-  // The load depends on the velocities (relative flow) and on yaw (relative heading).
+  // The load depends on the velocities (relative flow), on the angles (relative heading) and,
+  // on Morison strips, on heave (their depth and submergence); not on x and y (the current is
+  // horizontally uniform).
+  const int first_pose_dof = current_.model == model::HullLoadModel::morison ? 2 : 3;
   for (int k = 0; k < 6; ++k) {
     if (!s.statics) {
       core::Vec6 vp = v;
@@ -112,7 +122,7 @@ void HullLoadComponent::assemble(const system::State& s, system::Assembly& out) 
       out.C.body.block<6, 1>(offset_, offset_ + k) -=
           (generalised_load(q, vp, s.t_s, s.ramp, false) - f) / h;
     }
-    if (k >= 3) {
+    if (k >= first_pose_dof) {
       core::Vec6 qp = q;
       const double h = kFdStep * (1.0 + std::abs(q(k)));
       qp(k) += h;

@@ -7,10 +7,13 @@
 //     L current: Fx = q Cx(theta) L T,       Fy = q Cy(theta) L T,       Mz = q Cmz(theta) L^2 T
 //   with q = rho |V|^2 / 2 (the dissertation's eqs. 9.4-9.5 for the current); a table from 0 to
 //   180 deg is mirrored for a hull symmetric about its centreline (Cx even, Cy and Cmz odd);
-// - coefficient model: F = c |V| V along the relative flow, applied at `centre` (body axes).
+// - coefficient model: F = c |V| V along the relative flow, applied at `centre` (body axes);
+// - morison model (current only): normal drag on strips along the body's z axis, from the
+//   profile at each point's depth and the point's own velocity (hydro/morison_strips.hpp).
 // Wind speed: the gust record at the reference height (environment/wind.hpp); current speed:
-// the profile's surface value (environment/current_profile.hpp). Body axes force, mapped to
-// the generalised coordinates by virtual work.
+// the profile's surface value (environment/current_profile.hpp), or its value at each strip
+// point's depth. The current is steady: no ramp, and statics see all of it. Body axes force, mapped
+// to the generalised coordinates by virtual work.
 
 #include <optional>
 #include <string>

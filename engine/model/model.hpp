@@ -88,7 +88,16 @@ struct HydroSet {
 };
 
 // ---------------------------------------------------------------- bodies
-enum class HullLoadModel { none, table, coefficient };
+enum class HullLoadModel { none, table, coefficient, morison };
+
+/// One Morison strip of a body's current load (`morison` model): a segment of a cylinder on
+/// the body's z axis (through HullLoad::centre_m), loaded by normal drag only.
+struct MorisonStrip {
+  double z_top_m = 0.0;     ///< body axes, above z_bottom_m
+  double z_bottom_m = 0.0;  ///< body axes
+  double diameter_m = 0.0;  ///< > 0
+  double cd = 0.0;          ///< normal drag coefficient (-), >= 0
+};
 
 /// Wind or current load on a hull.
 struct HullLoad {
@@ -101,7 +110,8 @@ struct HullLoad {
   /// The table's rows (angle_deg, cx, cy, cmz), angle from 0 to 180 (mirrored) or 360.
   std::vector<std::array<double, 4>> table;
   double coefficient = 0.0;      ///< `coefficient` model: F = c V^2, N s^2/m^2
-  Vec3 centre_m = Vec3::Zero();  ///< point of action, body axes
+  Vec3 centre_m = Vec3::Zero();  ///< point of action, body axes; `morison`: (x, y, 0) of the axis
+  std::vector<MorisonStrip> strips;  ///< `morison` model (current only), in the file's order
 };
 
 enum class AppliedLoadKind { constant, harmonic, time_series };

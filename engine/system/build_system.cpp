@@ -224,8 +224,10 @@ System build_system(const model::Case& c, const HydroLibrary& hydro) {
   for (const auto& b : c.bodies) {
     const bool wind = b.wind.model != model::HullLoadModel::none &&
                       c.environment.wind.spectrum != model::WindSpectrum::none;
+    // Morison strips also drag on the body's motion in still water.
     const bool current =
-        b.current.model != model::HullLoadModel::none && !c.environment.current.profile.empty();
+        b.current.model == model::HullLoadModel::morison ||
+        (b.current.model != model::HullLoadModel::none && !c.environment.current.profile.empty());
     if (wind || current) {
       sys.components_.push_back(std::make_unique<hydro::HullLoadComponent>(
           "hull loads " + b.name, offset_of.at(b.name), b, c.environment));

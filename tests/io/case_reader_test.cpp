@@ -217,6 +217,32 @@ TEST(CaseReader, DefaultsApplied) {
   EXPECT_EQ(c.analysis.newton_max_iterations, 25);
 }
 
+// kBase with Morison strips as the fpso's current load (`strips` is the text of the list).
+std::string with_strips(const std::string& strips, const std::string& extra = "") {
+  return edit("    radii_of_gyration: [10, 20, 20]\n",
+              "    radii_of_gyration: [10, 20, 20]\n    current:\n      model: morison\n" + extra +
+                  "      strips:\n" + strips);
+}
+
+const std::string kStrips =
+    "        - {z_top: 10.0, z_bottom: -4.0, diameter: 6.5, cd: 0.6}\n"
+    "        - {z_top: -12.0, z_bottom: -120.0, diameter: 9.4, cd: 0.55}\n";
+
+TEST(CaseReader, MorisonStripsLandInTheModel) {
+  const model::Case c =
+      parse_case(with_strips(kStrips, "      centre: [1.5, -2]\n"), "case.yaml", kDataDir);
+  const auto& h = c.bodies[0].current;
+  EXPECT_EQ(h.model, model::HullLoadModel::morison);
+  ASSERT_EQ(h.strips.size(), 2u);
+  EXPECT_DOUBLE_EQ(h.strips[0].z_top_m, 10.0);
+  EXPECT_DOUBLE_EQ(h.strips[0].z_bottom_m, -4.0);
+  EXPECT_DOUBLE_EQ(h.strips[1].diameter_m, 9.4);
+  EXPECT_DOUBLE_EQ(h.strips[1].cd, 0.55);
+  EXPECT_EQ(h.centre_m, model::Vec3(1.5, -2.0, 0.0));
+  EXPECT_TRUE(
+      parse_case(with_strips(kStrips), "case.yaml", kDataDir).bodies[0].current.centre_m.isZero());
+}
+
 TEST(CaseReader, WaveDefaultsByspectrum) {
   const std::string waves =
       "  water_depth: 100\n  waves: {spectrum: jonswap, hs: 5, tp: 10, heading: 90}\n";
@@ -653,6 +679,57 @@ TEST(CaseReaderErrors, WindTableWithYawMomentNeedsALength) {
   const auto e = error_of(text);
   EXPECT_EQ(e.where().key_path, "bodies[0].wind");
   EXPECT_CONTAINS(e.expected(), "key 'length'");
+}
+
+TEST(CaseReaderErrors, MorisonStripsChecked) {
+  // No strips at all, and an empty list.
+  std::string text = edit("    radii_of_gyration: [10, 20, 20]\n",
+                          "    radii_of_gyration: [10, 20, 20]\n    current: {model: morison}\n");
+  auto e = error_of(text);
+  EXPECT_EQ(e.where().key_path, "bodies[0].current");
+  EXPECT_EQ(e.where().line, line_of(text, "current: {model"));
+  EXPECT_CONTAINS(e.expected(), "key 'strips'");
+  EXPECT_EQ(e.found(), "nothing");
+  text = edit("      strips:\n", "      strips: []\n", with_strips(""));
+  e = error_of(text);
+  EXPECT_EQ(e.where().key_path, "bodies[0].current.strips");
+  EXPECT_CONTAINS(e.expected(), "at least one");
+  // z_top not above z_bottom: located at z_bottom.
+  text = with_strips("        - {z_top: -12.0, z_bottom: -4.0, diameter: 6.5, cd: 0.6}\n");
+  e = error_of(text);
+  EXPECT_EQ(e.where().key_path, "bodies[0].current.strips[0].z_bottom");
+  EXPECT_EQ(e.where().line, line_of(text, "{z_top: -12.0"));
+  EXPECT_EQ(e.where().column, column_of(text, "z_bottom: -4.0", "-4.0"));
+  EXPECT_CONTAINS(e.expected(), "below z_top = -12");
+  EXPECT_EQ(e.found(), "'-4.0'");
+  // Diameter and drag coefficient.
+  e = error_of(with_strips("        - {z_top: 1, z_bottom: -4, diameter: 0, cd: 0.6}\n"));
+  EXPECT_EQ(e.where().key_path, "bodies[0].current.strips[0].diameter");
+  EXPECT_CONTAINS(e.expected(), "positive");
+  EXPECT_EQ(e.found(), "'0'");
+  e = error_of(
+      with_strips(kStrips + "        - {z_top: 1, z_bottom: -4, diameter: 2, cd: -0.1}\n"));
+  EXPECT_EQ(e.where().key_path, "bodies[0].current.strips[2].cd");
+  EXPECT_CONTAINS(e.expected(), "non-negative");
+  EXPECT_EQ(e.found(), "'-0.1'");
+  // Keys of other models, and a centre that is not [x, y].
+  e = error_of(with_strips(kStrips, "      draft: 20\n"));
+  EXPECT_EQ(e.where().key_path, "bodies[0].current.draft");
+  e = error_of(with_strips(kStrips, "      centre: [0, 0, 0]\n"));
+  EXPECT_EQ(e.where().key_path, "bodies[0].current.centre");
+  EXPECT_CONTAINS(e.expected(), "a list of 2 numbers");
+}
+
+TEST(CaseReaderErrors, WindOnMorisonStripsIsRefused) {
+  const std::string text =
+      edit("    radii_of_gyration: [10, 20, 20]\n",
+           "    radii_of_gyration: [10, 20, 20]\n    wind:\n      model: morison\n");
+  const auto e = error_of(text);
+  EXPECT_EQ(e.where().key_path, "bodies[0].wind.model");
+  EXPECT_EQ(e.where().line, line_of(text, "model: morison"));
+  EXPECT_CONTAINS(e.expected(), "table or coefficient");
+  EXPECT_CONTAINS(e.expected(), "current loads only");
+  EXPECT_EQ(e.found(), "'morison'");
 }
 
 TEST(CaseReaderErrors, UnknownHydroSetAndExtension) {
