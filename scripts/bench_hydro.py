@@ -1,8 +1,8 @@
 #!/usr/bin/python3
 """Hydrodynamics benchmark figures (issue 3), called by scripts/bench:
 cost of the wave loads per time step (first order, Newman, full QTF; 1 and 2 bodies; 100
-components) and of the radiation convolution, the full-QTF/Newman ratio, and the real-time
-factor of a 3-hour OC3 spar storm."""
+components), of a heading refresh and of the radiation convolution, the full-QTF/Newman ratio,
+and the real-time factor of a 3-hour OC3 spar storm."""
 
 import json
 import os
@@ -32,6 +32,11 @@ def micro(bench):
     print("  full QTF / Newman cost: %.2f (1 body), %.2f (2 bodies); QTF grid touched: %d"
           % (times["full_qtf"][0] / times["newman"][0], times["full_qtf"][1] / times["newman"][1],
              grid))
+    refresh = [results.get("heading_refresh/%s" % m) for m in ("newman", "full_qtf")]
+    if all(b is not None and not b.get("error_occurred") for b in refresh):
+        print("  heading refresh (yaw moved >= 0.5 deg), 1 body: %.2f us (Newman), %.2f us "
+              "(full QTF: first order + two QTF blocks blended)"
+              % (refresh[0]["cpu_time"] / 1000.0, refresh[1]["cpu_time"] / 1000.0))
     for n in (1, 2):
         b = results["radiation/%d" % n]
         print("  radiation convolution, %d body, 60 s memory at 0.1 s: %.2f us per step"

@@ -11,9 +11,6 @@ namespace floatsweep::engine::hydro {
 
 namespace {
 
-/// Two headings closer than this (deg) are the same heading: WAMIT prints 7 digits.
-constexpr double kHeadingTolDeg = 1e-6;
-
 std::string heading_list(const std::vector<double>& h) {
   std::ostringstream out;
   if (h.size() == 1) {
@@ -62,28 +59,33 @@ GridPoint locate(const std::vector<double>& grid, double x) {
   return p;
 }
 
-GridPoint locate_heading(const std::vector<double>& h, double heading_deg,
-                         const std::string& file) {
+GridPoint locate_heading(const std::vector<double>& h, double heading_deg, const std::string& file,
+                         double lone_heading_tol_deg) {
   require_grid(h, "headings");
   const std::size_t n = h.size();
   // Represent the query in [h0, h0 + 360) so that any multiple of 360 finds its heading.
   double b = h.front() + std::fmod(heading_deg - h.front(), 360.0);
   if (b < h.front()) b += 360.0;
   // Just below h0 + 360 is h0 itself (rounding of the modulo).
-  if (h.front() + 360.0 - b < kHeadingTolDeg) b = h.front();
+  if (h.front() + 360.0 - b < kHeadingMatchDeg) b = h.front();
 
   GridPoint p;
   if (n == 1) {
-    if (std::abs(b - h.front()) > kHeadingTolDeg)
-      heading_absent(h, heading_deg, file, "the one heading the file holds");
+    // The distance round the circle: a query just below the heading is near it too.
+    if (std::abs(std::remainder(heading_deg - h.front(), 360.0)) > lone_heading_tol_deg) {
+      std::ostringstream what;
+      what << "a heading within " << lone_heading_tol_deg
+           << " deg of the one heading the file holds";
+      heading_absent(h, heading_deg, file, what.str());
+    }
     return p;
   }
   double widest_step = 0.0;
   for (std::size_t i = 1; i < n; ++i) widest_step = std::max(widest_step, h[i] - h[i - 1]);
   const double closing_gap = h.front() + 360.0 - h.back();
-  const bool spans_circle = closing_gap <= widest_step + kHeadingTolDeg;
+  const bool spans_circle = closing_gap <= widest_step + kHeadingMatchDeg;
 
-  if (b <= h.back() + kHeadingTolDeg) {
+  if (b <= h.back() + kHeadingMatchDeg) {
     GridPoint inside = locate(h, std::min(b, h.back()));
     inside.clamped = false;
     return inside;
@@ -94,6 +96,10 @@ GridPoint locate_heading(const std::vector<double>& h, double heading_deg,
   p.hi = 0;
   p.t = closing_gap > 0.0 ? (b - h.back()) / closing_gap : 0.0;
   return p;
+}
+
+GridPoint locate_qtf_heading(const Qtf& qtf, double heading_deg) {
+  return locate_heading(qtf.headings_deg, heading_deg, qtf.file, kQtfLoneHeadingTolDeg);
 }
 
 RadiationSample interpolate_radiation(const HydroDatabase& db, double omega_rad_s) {
@@ -122,7 +128,9 @@ ExcitationSample interpolate_excitation(const Excitation& ex, double omega_rad_s
 MeanDriftSample interpolate_mean_drift(const MeanDrift& md, double omega_rad_s,
                                        double heading_deg) {
   const GridPoint w = locate(md.omega_rad_s, omega_rad_s);
-  const GridPoint b = locate_heading(md.headings_deg, heading_deg, md.file);
+  const double lone_tol =
+      md.source == MeanDriftSource::difference_qtf_diag ? kQtfLoneHeadingTolDeg : kHeadingMatchDeg;
+  const GridPoint b = locate_heading(md.headings_deg, heading_deg, md.file, lone_tol);
   MeanDriftSample s;
   s.f = (1.0 - w.t) * ((1.0 - b.t) * md.f[w.lo][b.lo] + b.t * md.f[w.lo][b.hi]) +
         w.t * ((1.0 - b.t) * md.f[w.hi][b.lo] + b.t * md.f[w.hi][b.hi]);
@@ -132,30 +140,21 @@ MeanDriftSample interpolate_mean_drift(const MeanDrift& md, double omega_rad_s,
 
 QtfSample interpolate_qtf(const Qtf& qtf, double heading_deg, double omega_i_rad_s,
                           double omega_j_rad_s) {
-  // No interpolation across headings: only a tabulated heading (modulo 360) is accepted.
-  std::size_t h = qtf.headings_deg.size();
-  for (std::size_t k = 0; k < qtf.headings_deg.size(); ++k) {
-    const double d = std::remainder(heading_deg - qtf.headings_deg[k], 360.0);
-    if (std::abs(d) <= kHeadingTolDeg) {
-      h = k;
-      break;
-    }
-  }
-  if (h == qtf.headings_deg.size())
-    heading_absent(qtf.headings_deg, heading_deg, qtf.file, "a heading the QTF holds");
-  const auto& modes = qtf.q[h];
-
+  const GridPoint b = locate_qtf_heading(qtf, heading_deg);
   const GridPoint wi = locate(qtf.omega_rad_s, omega_i_rad_s);
   const GridPoint wj = locate(qtf.omega_rad_s, omega_j_rad_s);
   const auto i0 = static_cast<Eigen::Index>(wi.lo), i1 = static_cast<Eigen::Index>(wi.hi);
   const auto j0 = static_cast<Eigen::Index>(wj.lo), j1 = static_cast<Eigen::Index>(wj.hi);
+  const auto bilinear = [&](const Eigen::MatrixXcd& m) {
+    return (1.0 - wi.t) * ((1.0 - wj.t) * m(i0, j0) + wj.t * m(i0, j1)) +
+           wi.t * ((1.0 - wj.t) * m(i1, j0) + wj.t * m(i1, j1));
+  };
+  const std::size_t modes = qtf.q[b.lo].size();
   QtfSample s;
-  s.q.resize(static_cast<Eigen::Index>(modes.size()));
-  for (std::size_t k = 0; k < modes.size(); ++k) {
-    const Eigen::MatrixXcd& m = modes[k];
+  s.q.resize(static_cast<Eigen::Index>(modes));
+  for (std::size_t k = 0; k < modes; ++k) {
     s.q(static_cast<Eigen::Index>(k)) =
-        (1.0 - wi.t) * ((1.0 - wj.t) * m(i0, j0) + wj.t * m(i0, j1)) +
-        wi.t * ((1.0 - wj.t) * m(i1, j0) + wj.t * m(i1, j1));
+        (1.0 - b.t) * bilinear(qtf.q[b.lo][k]) + b.t * bilinear(qtf.q[b.hi][k]);
   }
   s.clamped = wi.clamped || wj.clamped;
   return s;

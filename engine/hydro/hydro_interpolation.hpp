@@ -23,6 +23,16 @@ struct GridPoint {
   bool clamped = false;  ///< x was outside [grid.front(), grid.back()]
 };
 
+/// Two headings closer than this (deg) are the same heading: WAMIT prints 7 digits.
+inline constexpr double kHeadingMatchDeg = 1e-6;
+
+/// A QTF tabulated at one heading only (the usual second-order run, and the public OC4 and
+/// IEA-15 sets) stands for relative headings within this angle of it (deg): the small yaw of
+/// a moored body, as the coefficients of one heading were used within 5 deg of it in the
+/// reference dissertation (theory-notes). Beyond it a lookup is an InputError, never an
+/// extrapolation. The same holds for the mean drift taken from that QTF's diagonal.
+inline constexpr double kQtfLoneHeadingTolDeg = 5.0;
+
 /// Locates x (any unit) on `grid` (ascending, non-empty), clamping outside the range.
 GridPoint locate(const std::vector<double>& grid, double x);
 
@@ -30,9 +40,14 @@ GridPoint locate(const std::vector<double>& grid, double x);
 /// wrap around when they span the circle: either the last is the first + 360 (WAMIT's usual
 /// -180 ... 180) or the gap closing the circle is no wider than the widest tabulated step
 /// (0, 90, 180, 270). The query is taken modulo 360. A heading outside a set that does not
-/// span the circle is an InputError naming `file` (the WAMIT file), expected and found.
+/// span the circle is an InputError naming `file` (the WAMIT file), expected and found. A
+/// set of one heading accepts a query within `lone_heading_tol_deg` of it (round the circle),
+/// with weight 1 on it.
 GridPoint locate_heading(const std::vector<double>& headings_deg, double heading_deg,
-                         const std::string& file);
+                         const std::string& file, double lone_heading_tol_deg = kHeadingMatchDeg);
+
+/// locate_heading on a QTF's headings, with kQtfLoneHeadingTolDeg for a QTF of one heading.
+GridPoint locate_qtf_heading(const Qtf& qtf, double heading_deg);
 
 /// Added mass (kg, kg m, kg m^2) and radiation damping (N s/m, N s, N m s) at one frequency.
 struct RadiationSample {
@@ -60,7 +75,9 @@ struct MeanDriftSample {
   bool clamped = false;  ///< omega was outside the tabulated range
 };
 
-/// Mean drift, bilinear in omega (rad/s, clamped) and heading (deg, with wrap-around).
+/// Mean drift, bilinear in omega (rad/s, clamped) and heading (deg, with wrap-around). A
+/// drift from a QTF's diagonal (difference_qtf_diag) follows that QTF's heading rule
+/// (locate_qtf_heading's kQtfLoneHeadingTolDeg for one heading).
 MeanDriftSample interpolate_mean_drift(const MeanDrift& md, double omega_rad_s, double heading_deg);
 
 /// QTF value per unit amplitudes squared (N/m^2, N m/m^2) at one frequency pair.
@@ -69,9 +86,10 @@ struct QtfSample {
   bool clamped = false;  ///< a frequency was outside the QTF's own range
 };
 
-/// Q(omega_i, omega_j) bilinear on the QTF's frequency square (rad/s, clamped). The heading
-/// (deg, modulo 360) must be one the QTF holds (1e-6 deg): otherwise an InputError naming
-/// the QTF file, since QTFs are not interpolated across headings.
+/// Q(omega_i, omega_j, beta) bilinear on the QTF's frequency square (rad/s, clamped) and
+/// linear in heading between the two tabulated headings (BETA_i = BETA_j) that bracket beta
+/// (deg), located by locate_qtf_heading: wrap-around for a set round the circle, an
+/// InputError naming the QTF file outside the tabulated range.
 QtfSample interpolate_qtf(const Qtf& qtf, double heading_deg, double omega_i_rad_s,
                           double omega_j_rad_s);
 

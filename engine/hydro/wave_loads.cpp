@@ -62,7 +62,7 @@ WaveLoads::WaveLoads(const HydroDatabase& db, std::vector<int> set_bodies,
     throw core::InputError(where_, "a difference-frequency QTF (ROOT.12d) for full_qtf",
                            "none in " + db_.root);
   }
-  if (drift_ != model::WaveDrift::none) {
+  if (drift_ == model::WaveDrift::mean || drift_ == model::WaveDrift::newman) {
     const auto& md_omega =
         db_.mean_drift ? db_.mean_drift->omega_rad_s : db_.difference_qtf->omega_rad_s;
     check_frequencies(comp_, md_omega, "mean drift data", where_);
@@ -79,6 +79,12 @@ WaveLoads::WaveLoads(const HydroDatabase& db, std::vector<int> set_bodies,
     yaw_cached_deg_[i] = initial_yaw_rad[i] * kDeg;
   }
   mean_ = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(6 * nb));
+  if (drift_ == model::WaveDrift::full_qtf) {
+    qtf_block_.assign(nb, std::vector<Eigen::MatrixXcd>(6));
+    qtf_tabulated_.assign(
+        static_cast<std::size_t>(db_.body_count),
+        std::vector<std::vector<Eigen::MatrixXcd>>(db_.difference_qtf->headings_deg.size()));
+  }
   sqrt_d_.resize(nb);
   signed_sqrt_d_.resize(nb);
   for (std::size_t i = 0; i < nb; ++i) {
@@ -104,7 +110,8 @@ void WaveLoads::interpolate_body(int i, double beta_rel_deg) {
   Eigen::Matrix<double, 6, 1> mean = Eigen::Matrix<double, 6, 1>::Zero();
   MeanDrift from_qtf;
   const MeanDrift* md = nullptr;
-  if (drift_ != model::WaveDrift::none) {
+  // With the full QTF the mean is its own diagonal, at the same heading (build_qtf).
+  if (drift_ == model::WaveDrift::mean || drift_ == model::WaveDrift::newman) {
     if (db_.mean_drift) {
       md = &*db_.mean_drift;
     } else {
@@ -128,14 +135,8 @@ void WaveLoads::interpolate_body(int i, double beta_rel_deg) {
 void WaveLoads::build_qtf(int i, double beta_rel_deg) {
   const std::size_t ii = static_cast<std::size_t>(i);
   const Qtf& qtf = *db_.difference_qtf;
-  // The tabulated heading (interpolate_qtf throws a located error for any other).
-  (void)interpolate_qtf(qtf, beta_rel_deg, qtf.omega_rad_s.front(), qtf.omega_rad_s.front());
-  std::size_t h = 0;
-  for (std::size_t k = 0; k < qtf.headings_deg.size(); ++k) {
-    if (std::abs(std::remainder(beta_rel_deg - qtf.headings_deg[k], 360.0)) <
-        std::abs(std::remainder(beta_rel_deg - qtf.headings_deg[h], 360.0)))
-      h = k;
-  }
+  // The two tabulated headings that bracket beta_rel (a located InputError outside the table).
+  const GridPoint h = locate_qtf_heading(qtf, beta_rel_deg);
   if (qtf_weights_.empty()) {
     // Interpolation weights of each component on the QTF grid, with the grid compacted to
     // the frequencies actually touched.
@@ -155,13 +156,50 @@ void WaveLoads::build_qtf(int i, double beta_rel_deg) {
     qtf_grid_ = static_cast<int>(used.size());
     qtf_used_ = used;
   }
-  const Eigen::Index g = qtf_grid_;
-  const Eigen::Index m0 = 6 * set_bodies_[ii];
-  qtf_block_.resize(set_bodies_.size());
-  qtf_block_[ii].assign(6, Eigen::MatrixXcd());
+  const std::size_t set_body = static_cast<std::size_t>(set_bodies_[ii]);
+  const auto& lo = tabulated_qtf(set_body, h.lo);
+  const auto& hi = tabulated_qtf(set_body, h.hi);
+  const double w_lo = 1.0 - h.t, w_hi = h.t;
   Eigen::VectorXd mean = Eigen::VectorXd::Zero(6);
-  for (int m = 0; m < 6; ++m) {
-    const Eigen::MatrixXcd& full = qtf.q[h][static_cast<std::size_t>(m0 + m)];
+  for (std::size_t m = 0; m < 6; ++m) {
+    // Linear in heading: a weighted sum of the two headings' blocks (an empty one is zero).
+    const bool use_lo = w_lo != 0.0 && lo[m].size() > 0;
+    const bool use_hi = w_hi != 0.0 && hi[m].size() > 0;
+    Eigen::MatrixXcd& block = qtf_block_[ii][m];
+    if (use_lo && use_hi) {
+      block = w_lo * lo[m] + w_hi * hi[m];
+    } else if (use_lo) {
+      block = w_lo * lo[m];
+    } else if (use_hi) {
+      block = w_hi * hi[m];
+    } else {
+      block.resize(0, 0);  // a mode neither heading loads
+      continue;
+    }
+    // The mean of the model is sum_j |A_j|^2 Q(w_j, w_j), the same bilinear form on the
+    // diagonal of the block in use: the time average of F2 at this heading.
+    for (std::size_t j = 0; j < comp_.size(); ++j) {
+      const auto& wj = qtf_weights_[j];
+      const double qjj = (wj.w_lo * wj.w_lo * block(wj.lo, wj.lo) +
+                          wj.w_lo * wj.w_hi * (block(wj.lo, wj.hi) + block(wj.hi, wj.lo)) +
+                          wj.w_hi * wj.w_hi * block(wj.hi, wj.hi))
+                             .real();
+      mean(static_cast<Eigen::Index>(m)) += std::norm(amp_[ii](static_cast<Eigen::Index>(j))) * qjj;
+    }
+  }
+  mean_.segment<6>(6 * i) = mean;
+}
+
+const std::vector<Eigen::MatrixXcd>& WaveLoads::tabulated_qtf(std::size_t set_body, std::size_t h) {
+  std::vector<Eigen::MatrixXcd>& modes = qtf_tabulated_[set_body][h];
+  if (!modes.empty()) return modes;
+  // First use of this heading: gather the compacted grid of each mode once.
+  const Qtf& qtf = *db_.difference_qtf;
+  const Eigen::Index g = qtf_grid_;
+  const std::size_t m0 = 6 * set_body;
+  modes.assign(6, Eigen::MatrixXcd());
+  for (std::size_t m = 0; m < 6; ++m) {
+    const Eigen::MatrixXcd& full = qtf.q[h][m0 + m];
     Eigen::MatrixXcd block(g, g);
     for (Eigen::Index a = 0; a < g; ++a) {
       for (Eigen::Index b = 0; b < g; ++b) {
@@ -169,19 +207,9 @@ void WaveLoads::build_qtf(int i, double beta_rel_deg) {
                            static_cast<Eigen::Index>(qtf_used_[static_cast<std::size_t>(b)]));
       }
     }
-    if (block.isZero()) continue;  // a mode the heading does not load
-    // The mean of the model is sum_j |A_j|^2 Q(w_j, w_j), the same bilinear form on the diagonal.
-    for (std::size_t j = 0; j < comp_.size(); ++j) {
-      const auto& wj = qtf_weights_[j];
-      const double qjj = (wj.w_lo * wj.w_lo * block(wj.lo, wj.lo) +
-                          wj.w_lo * wj.w_hi * (block(wj.lo, wj.hi) + block(wj.hi, wj.lo)) +
-                          wj.w_hi * wj.w_hi * block(wj.hi, wj.hi))
-                             .real();
-      mean(m) += std::norm(amp_[ii](static_cast<Eigen::Index>(j))) * qjj;
-    }
-    qtf_block_[ii][static_cast<std::size_t>(m)] = std::move(block);
+    if (!block.isZero()) modes[m] = std::move(block);  // empty: a mode the heading does not load
   }
-  mean_.segment<6>(6 * i) = mean;
+  return modes;
 }
 
 void WaveLoads::update_heading(int i, double yaw_rad) {
@@ -189,12 +217,10 @@ void WaveLoads::update_heading(int i, double yaw_rad) {
   const double yaw_deg = yaw_rad * kDeg;
   if (std::abs(yaw_deg - yaw_cached_deg_[ii]) <= kHeadingRefreshDeg) return;
   yaw_cached_deg_[ii] = yaw_deg;
-  const Eigen::VectorXd keep_mean = mean_;
-  interpolate_body(i, heading_deg_ - yaw_deg);
-  if (drift_ == model::WaveDrift::full_qtf) {
-    // The QTF keeps its initial heading; so does its mean.
-    mean_.segment<6>(6 * i) = keep_mean.segment<6>(6 * i);
-  }
+  const double beta_rel = heading_deg_ - yaw_deg;
+  interpolate_body(i, beta_rel);
+  // The full QTF and its mean follow the same heading: two precomputed blocks blended.
+  if (drift_ == model::WaveDrift::full_qtf) build_qtf(i, beta_rel);
 }
 
 void WaveLoads::evaluate(double t, Eigen::VectorXd& first, Eigen::VectorXd& second) const {

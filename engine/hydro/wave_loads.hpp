@@ -6,19 +6,26 @@
 // set, whose WAMIT origin is the body's own; the global origin for a multi-body set, whose
 // bodies WAMIT placed itself):
 //   first order   F1(t) = Re sum_j X_j(beta_rel) z_j(t)                     (WAMIT Re{X e^{iwt}})
-//   mean drift    Fm    = sum_j |A_j|^2 D(w_j, beta_rel)
-//   Newman        F2(t) = Re[ P conj(Pt) ],  P = sum_j sgn(D_j) sqrt|D_j| z_j, Pt = sum_j sqrt|D_j|
-//   z_j
+//   mean drift    Fm    = sum_j |A_j|^2 D(w_j, beta_rel)  (with the full QTF: its own diagonal,
+//                 D(w_j, beta_rel) = Re Q(w_j, w_j, beta_rel))
+//   Newman        F2(t) = Re[ P conj(Pt) ],  P = sum_j sgn(D_j) sqrt|D_j| z_j,
+//                 Pt = sum_j sqrt|D_j| z_j
 //                 (Q_jk ~ sgn(D_j) sqrt|D_j D_k|; exactly |P|^2 when all D_j share a sign)
-//   full QTF      F2(t) = Re sum_j sum_k z_j conj(z_k) Q(w_j, w_k)  (WAMIT .12d, whole square)
-//                 Q is bilinear between the QTF's own frequencies w_a: Q(w_j, w_k) =
-//                 sum_ab W_ja W_kb Q_ab, so F2 = Re y^T Q_g conj(y) with y_a = sum_j W_ja z_j:
-//                 an exact rewriting that costs one G x G product per mode and step (G: the
-//                 QTF frequencies the record touches), instead of the n x n double sum.
-// The time average of F2 is Fm in every model. beta_rel = beta - yaw; the first-order
-// transfer functions and the mean drift are re-interpolated when the yaw has moved more than
-// kHeadingRefreshDeg since they were last taken; the full QTF stays at the initial relative
-// heading (WAMIT tabulates it at given headings only).
+//   full QTF      F2(t) = Re sum_j sum_k z_j conj(z_k) Q(w_j, w_k, beta_rel)  (WAMIT .12d, whole
+//                 square, BETA1 = BETA2). Q is bilinear between the QTF's own frequencies w_a:
+//                 Q(w_j, w_k) = sum_ab W_ja W_kb Q_ab, so F2 = Re y^T Q_g conj(y) with
+//                 y_a = sum_j W_ja z_j: an exact rewriting that costs one G x G product per mode
+//                 and step (G: the QTF frequencies the record touches), instead of the n x n
+//                 double sum. In heading Q is linear between the two tabulated headings that
+//                 bracket beta_rel (wrapping at +-180 deg for a table round the circle): Q_g is
+//                 gathered once per tabulated heading (on first use) and a heading refresh
+//                 blends two of those blocks, a few G x G additions per mode.
+// The time average of F2 is Fm in every model (with the full QTF, Fm is the diagonal of the
+// blocks in use, so it follows the heading with them). beta_rel = beta - yaw; the first-order
+// transfer functions, the mean drift and the full QTF are re-interpolated when the yaw has
+// moved more than kHeadingRefreshDeg since they were last taken. A beta_rel outside the
+// tabulated headings is an InputError naming the WAMIT file; a QTF of one heading stands for
+// beta_rel within kQtfLoneHeadingTolDeg of it (hydro_interpolation.hpp), and is refused beyond.
 
 #include <Eigen/Dense>
 #include <complex>
@@ -62,6 +69,9 @@ class WaveLoads {
  private:
   void interpolate_body(int i, double beta_rel_deg);
   void build_qtf(int i, double beta_rel_deg);
+  /// The compacted G x G blocks per mode of set body `set_body` at tabulated QTF heading h,
+  /// gathered on first use (an empty matrix: a mode that is zero there).
+  const std::vector<Eigen::MatrixXcd>& tabulated_qtf(std::size_t set_body, std::size_t h);
 
   const HydroDatabase& db_;
   std::vector<int> set_bodies_;
@@ -77,7 +87,8 @@ class WaveLoads {
   std::vector<Eigen::MatrixXd> d_;                       ///< D_ij mean drift (n x 6)
   std::vector<Eigen::MatrixXd> sqrt_d_, signed_sqrt_d_;  ///< sqrt|D_ij|, sgn(D_ij) sqrt|D_ij|
   // Full QTF: each component's two interpolation weights on the compacted QTF grid, and per
-  // body and mode the G x G block of the QTF there (empty for a mode that is zero).
+  // body and mode the G x G block of the QTF there at the body's relative heading (empty for
+  // a mode that is zero), blended from the blocks of the two tabulated headings around it.
   struct GridWeight {
     int lo = 0, hi = 0;
     double w_lo = 0.0, w_hi = 0.0;
@@ -86,6 +97,8 @@ class WaveLoads {
   std::vector<std::size_t> qtf_used_;  ///< compact grid index -> QTF frequency index
   int qtf_grid_ = 0;
   std::vector<std::vector<Eigen::MatrixXcd>> qtf_block_;
+  /// [set body][tabulated heading][mode]: the compacted blocks (no modes: not gathered yet).
+  std::vector<std::vector<std::vector<Eigen::MatrixXcd>>> qtf_tabulated_;
   Eigen::VectorXd mean_;
 };
 

@@ -1,7 +1,8 @@
 // Cost per time step of the hydrodynamic loads (Google Benchmark), for scripts/bench:
 // first-order excitation, Newman's approximation and the full difference-frequency QTF with
-// 100 wave components, for 1 and 2 bodies; and the radiation convolution (60 s of memory at
-// dt = 0.1 s). Uses the IEA-15 VolturnUS-S data set (first order and .12d) when
+// 100 wave components, for 1 and 2 bodies; a heading refresh (Newman, full QTF); and the
+// radiation convolution (60 s of memory at dt = 0.1 s). Uses the IEA-15 VolturnUS-S data set (first
+// order and .12d) when
 // ../shared/data is present; the two-body cases stack that body twice.
 #include <benchmark/benchmark.h>
 
@@ -64,6 +65,25 @@ void wave_loads(benchmark::State& state, fm::WaveDrift drift) {
   state.counters["qtf_grid"] = loads.qtf_grid_size();
 }
 
+// A heading refresh (update_heading with the yaw alternating by 2 deg, within the one QTF
+// heading's tolerance): first-order re-interpolation plus, for the full QTF, the blend of two
+// precomputed blocks per mode; the cost of a step that follows a yaw change of 0.5 deg or more.
+void heading_refresh(benchmark::State& state, fm::WaveDrift drift) {
+  if (!std::filesystem::exists(kRoot + ".1")) {
+    state.SkipWithError("shared data not found");
+    return;
+  }
+  const auto& db = database();
+  fh::WaveLoads loads(db, {0}, {Eigen::Vector2d::Zero()}, storm(db),
+                      db.difference_qtf->headings_deg.front(), drift, {});
+  double yaw = 0.0175;  // rad, about 1 deg
+  for (auto _ : state) {
+    loads.update_heading(0, yaw);
+    benchmark::DoNotOptimize(loads.mean().data());
+    yaw = -yaw;
+  }
+}
+
 void radiation(benchmark::State& state) {
   const int n = 6 * static_cast<int>(state.range(0));
   fh::RetardationFunctions k;
@@ -84,5 +104,7 @@ void radiation(benchmark::State& state) {
 BENCHMARK_CAPTURE(wave_loads, first_order, fm::WaveDrift::none)->Arg(1)->Arg(2);
 BENCHMARK_CAPTURE(wave_loads, newman, fm::WaveDrift::newman)->Arg(1)->Arg(2);
 BENCHMARK_CAPTURE(wave_loads, full_qtf, fm::WaveDrift::full_qtf)->Arg(1)->Arg(2);
+BENCHMARK_CAPTURE(heading_refresh, newman, fm::WaveDrift::newman);
+BENCHMARK_CAPTURE(heading_refresh, full_qtf, fm::WaveDrift::full_qtf);
 BENCHMARK(radiation)->Arg(1)->Arg(2);
 BENCHMARK_MAIN();

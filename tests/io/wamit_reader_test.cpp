@@ -4,7 +4,6 @@
 #include "io/wamit_reader.hpp"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <complex>
@@ -17,6 +16,7 @@
 #include "engine/core/errors.hpp"
 #include "engine/hydro/hydro_describe.hpp"
 #include "engine/hydro/hydro_interpolation.hpp"
+#include "tests/input_files.hpp"
 
 namespace {
 
@@ -31,25 +31,9 @@ constexpr double kRho = 1000.0;  // kg/m^3, synthetic files
 constexpr double kG = 9.81;      // m/s^2, synthetic files
 constexpr double kUlen = 2.0;    // m: makes every ULEN power visible
 
-/// A fresh folder per test under the system temp directory, removed afterwards.
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path = fs::temp_directory_path() /
-           ("floatsweep_wamit_" + std::to_string(::getpid()) + "_" + info->name());
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-};
-
-void write(const fs::path& path, const std::string& text) {
-  std::ofstream(path) << text;
-}
+using floatsweep::testing::expect_input_error;
+using floatsweep::testing::TempDir;
+using floatsweep::testing::write_file;
 
 /// The shared data folder of one set, or "" (the caller skips) when it is not there.
 std::string data_root(const std::string& folder, const std::string& stem) {
@@ -77,21 +61,10 @@ const char* const kRadiation =
 constexpr double kW10 = 0.6283185307179586;  // 2 pi / 10 s
 constexpr double kW5 = 1.2566370614359172;   // 2 pi / 5 s
 
-template <typename F>
-InputError expect_input_error(F&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e;
-  }
-  ADD_FAILURE() << "no InputError";
-  return InputError({}, "", "");
-}
-
 TEST(WamitSynthetic, RadiationUlenPowersAndOmegaFactor) {
   const TempDir tmp;
   const fs::path& dir = tmp.path;
-  write(dir / "s.1", kRadiation);
+  write_file(dir / "s.1", kRadiation);
   const auto db = read_wamit((dir / "s").string(), kUlen, kRho, kG);
   ASSERT_EQ(db.body_count, 1);
   ASSERT_EQ(db.omega_rad_s.size(), 2u);
@@ -125,7 +98,7 @@ TEST(WamitSynthetic, SwappedLimitCodesAreDetected) {
   std::string text = kRadiation;
   text = text.substr(0, text.find("  -1.0")) +
          "  -1.0   1   1   1.1\n  -1.0   5   5   2.9\n   0.0   1   1   2.1\n   0.0   5   5   4.2\n";
-  write(dir / "s.1", text);
+  write_file(dir / "s.1", text);
   const auto db = read_wamit((dir / "s").string(), kUlen, kRho, kG);
   EXPECT_DOUBLE_EQ((*db.added_mass_zero_freq)(0, 0), 16800.0);
   EXPECT_DOUBLE_EQ((*db.added_mass_inf_freq)(0, 0), 8800.0);
@@ -136,7 +109,7 @@ TEST(WamitSynthetic, SwappedLimitCodesAreDetected) {
 TEST(WamitSynthetic, TruncatedLineIsAnInputErrorAtItsLine) {
   const TempDir tmp;
   const fs::path& dir = tmp.path;
-  write(dir / "s.1", " header\n  10.0 1 1 2.0 3.0\n  5.0 1 1 1.2\n");
+  write_file(dir / "s.1", " header\n  10.0 1 1 2.0 3.0\n  5.0 1 1 1.2\n");
   const InputError e = expect_input_error([&] { read_wamit((dir / "s").string(), 1, kRho, kG); });
   EXPECT_EQ(e.where().file, (dir / "s.1").string());
   EXPECT_EQ(e.where().line, 3);
@@ -147,7 +120,7 @@ TEST(WamitSynthetic, TruncatedLineIsAnInputErrorAtItsLine) {
 TEST(WamitSynthetic, NonNumberIsAnInputErrorAtItsField) {
   const TempDir tmp;
   const fs::path& dir = tmp.path;
-  write(dir / "s.1", "  10.0 1 1 2.0 3.0\n  5.0 1 1 1.2O 2.0\n");
+  write_file(dir / "s.1", "  10.0 1 1 2.0 3.0\n  5.0 1 1 1.2O 2.0\n");
   const InputError e = expect_input_error([&] { read_wamit((dir / "s").string(), 1, kRho, kG); });
   EXPECT_EQ(e.where().file, (dir / "s.1").string());
   EXPECT_EQ(e.where().line, 2);
@@ -159,14 +132,14 @@ TEST(WamitSynthetic, NonNumberIsAnInputErrorAtItsField) {
 TEST(WamitSynthetic, ModeIndexBeyondTheBodiesIsAnInputError) {
   const TempDir tmp;
   const fs::path& dir = tmp.path;
-  write(dir / "s.1", "  10.0 1 1 2.0 3.0\n  10.0 3 3 1.0 1.0\n  10.0 13 13 1.0 1.0\n");
+  write_file(dir / "s.1", "  10.0 1 1 2.0 3.0\n  10.0 3 3 1.0 1.0\n  10.0 13 13 1.0 1.0\n");
   const InputError e = expect_input_error([&] { read_wamit((dir / "s").string(), 1, kRho, kG); });
   EXPECT_EQ(e.where().line, 3);
   EXPECT_EQ(e.found(), "13");
   EXPECT_NE(e.expected().find("1 body"), std::string::npos);
   // The same check in the other files: mode 7 in the .3 of a one-body set.
-  write(dir / "s.1", "  10.0 1 1 2.0 3.0\n");
-  write(dir / "s.3", "  10.0 0.0 1 1 0 1 0\n  10.0 0.0 7 1 0 1 0\n");
+  write_file(dir / "s.1", "  10.0 1 1 2.0 3.0\n");
+  write_file(dir / "s.3", "  10.0 0.0 1 1 0 1 0\n  10.0 0.0 7 1 0 1 0\n");
   const InputError e3 = expect_input_error([&] { read_wamit((dir / "s").string(), 1, kRho, kG); });
   EXPECT_EQ(e3.where().file, (dir / "s.3").string());
   EXPECT_EQ(e3.where().line, 2);
@@ -176,7 +149,7 @@ TEST(WamitSynthetic, ModeIndexBeyondTheBodiesIsAnInputError) {
 TEST(WamitSynthetic, MissingDotOneIsAFileError) {
   const TempDir tmp;
   const fs::path& dir = tmp.path;
-  write(dir / "s.3", "  10.0 0.0 1 1 0 1 0\n");
+  write_file(dir / "s.3", "  10.0 0.0 1 1 0 1 0\n");
   try {
     read_wamit((dir / "s").string(), 1, kRho, kG);
     FAIL() << "no FileError";
@@ -189,7 +162,7 @@ TEST(WamitSynthetic, MissingDotOneIsAFileError) {
 TEST(WamitSynthetic, RadiationInterpolationIsLinearInOmegaAndClamped) {
   const TempDir tmp;
   const fs::path& dir = tmp.path;
-  write(dir / "s.1", kRadiation);
+  write_file(dir / "s.1", kRadiation);
   const auto db = read_wamit((dir / "s").string(), kUlen, kRho, kG);
   const auto mid = hydro::interpolate_radiation(db, 0.5 * (kW10 + kW5));
   EXPECT_FALSE(mid.clamped);
@@ -219,8 +192,8 @@ const char* const kExcitation =
 TEST(WamitSynthetic, ExcitationFactorsAndHeadingWrapAround) {
   const TempDir tmp;
   const fs::path& dir = tmp.path;
-  write(dir / "s.1", kRadiation);
-  write(dir / "s.3", kExcitation);
+  write_file(dir / "s.1", kRadiation);
+  write_file(dir / "s.3", kExcitation);
   const auto db = read_wamit((dir / "s").string(), kUlen, kRho, kG);
   ASSERT_TRUE(db.excitation);
   const auto& ex = *db.excitation;
@@ -246,8 +219,8 @@ TEST(WamitSynthetic, ExcitationFactorsAndHeadingWrapAround) {
 TEST(WamitSynthetic, HeadingOutsideANonSpanningSetIsAnInputError) {
   const TempDir tmp;
   const fs::path& dir = tmp.path;
-  write(dir / "s.1", kRadiation);
-  write(dir / "s.2", "  10.0 0.0 1 0 0 1 0\n  10.0 30.0 1 0 0 2 0\n");
+  write_file(dir / "s.1", kRadiation);
+  write_file(dir / "s.2", "  10.0 0.0 1 0 0 1 0\n  10.0 30.0 1 0 0 2 0\n");
   const auto db = read_wamit((dir / "s").string(), kUlen, kRho, kG);
   const auto& ex = *db.excitation;
   EXPECT_EQ(ex.source, hydro::ExcitationSource::haskind);  // no .3: the .2 is used
@@ -260,8 +233,9 @@ TEST(WamitSynthetic, HeadingOutsideANonSpanningSetIsAnInputError) {
 TEST(WamitSynthetic, HydrostaticsPowers) {
   const TempDir tmp;
   const fs::path& dir = tmp.path;
-  write(dir / "s.1", kRadiation);
-  write(dir / "s.hst", " WAMIT -- Force Output File\n 3 3 1.5\n 3 5 0.25\n 4 4 -1.0\n 5 5 2.0\n");
+  write_file(dir / "s.1", kRadiation);
+  write_file(dir / "s.hst",
+             " WAMIT -- Force Output File\n 3 3 1.5\n 3 5 0.25\n 4 4 -1.0\n 5 5 2.0\n");
   const auto db = read_wamit((dir / "s").string(), kUlen, kRho, kG);
   ASSERT_TRUE(db.hydrostatics);
   const auto& c = *db.hydrostatics;
@@ -284,9 +258,9 @@ const char* const kQtf =
 TEST(WamitSynthetic, QtfSymmetryFactorsAndBilinearInterpolation) {
   const TempDir tmp;
   const fs::path& dir = tmp.path;
-  write(dir / "s.1", kRadiation);
-  write(dir / "s.12d", kQtf);
-  write(dir / "s.12s", kQtf);
+  write_file(dir / "s.1", kRadiation);
+  write_file(dir / "s.12d", kQtf);
+  write_file(dir / "s.12s", kQtf);
   const auto db = read_wamit((dir / "s").string(), kUlen, kRho, kG);
   ASSERT_TRUE(db.difference_qtf && db.sum_qtf);
   const auto& d = *db.difference_qtf;
@@ -316,17 +290,17 @@ TEST(WamitSynthetic, QtfSymmetryFactorsAndBilinearInterpolation) {
 TEST(WamitSynthetic, MeanDriftFactorsAndSource) {
   const TempDir tmp;
   const fs::path& dir = tmp.path;
-  write(dir / "s.1", kRadiation);
-  write(dir / "s.8",
-        " 10.0 0.0 0.0 1 0 0 3.0 0.0\n 10.0 0.0 0.0 6 0 0 -2.0 0.0\n"
-        " 10.0 0.0 45.0 1 0 0 7.0 7.0\n");
+  write_file(dir / "s.1", kRadiation);
+  write_file(dir / "s.8",
+             " 10.0 0.0 0.0 1 0 0 3.0 0.0\n 10.0 0.0 0.0 6 0 0 -2.0 0.0\n"
+             " 10.0 0.0 45.0 1 0 0 7.0 7.0\n");
   auto db = read_wamit((dir / "s").string(), kUlen, kRho, kG);
   ASSERT_TRUE(db.mean_drift);
   EXPECT_EQ(db.mean_drift->source, hydro::MeanDriftSource::momentum);
   EXPECT_DOUBLE_EQ(db.mean_drift->f[0][0](0), kRho * kG * 2.0 * 3.0);   // L^1
   EXPECT_DOUBLE_EQ(db.mean_drift->f[0][0](5), -kRho * kG * 4.0 * 2.0);  // L^2
   EXPECT_EQ(hydro::interpolate_mean_drift(*db.mean_drift, kW10, 0.0).f(0), kRho * kG * 2.0 * 3.0);
-  write(dir / "s.9", " 10.0 0.0 0.0 3 0 0 1.0 0.0\n");
+  write_file(dir / "s.9", " 10.0 0.0 0.0 3 0 0 1.0 0.0\n");
   db = read_wamit((dir / "s").string(), kUlen, kRho, kG);
   EXPECT_EQ(db.mean_drift->source, hydro::MeanDriftSource::pressure);  // .9 preferred
 }

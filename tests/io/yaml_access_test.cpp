@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include <functional>
+#include "tests/input_files.hpp"
 
 namespace floatsweep::io {
 namespace {
@@ -13,15 +13,7 @@ YamlNode doc(const std::string& text) {
   return YamlNode(parse_yaml(text, "f.yaml"), "f.yaml", "");
 }
 
-core::InputError error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const core::InputError& e) {
-    return e;
-  }
-  ADD_FAILURE() << "no InputError";
-  return core::InputError({}, "", "");
-}
+using floatsweep::testing::expect_input_error;
 
 TEST(YamlAccess, NumbersAndTheirChecks) {
   const YamlNode d = doc("a: 1.5\nb: -2\nc: 3.0e6\nd: '7'\ne: .inf\nf: 0\n");
@@ -31,13 +23,13 @@ TEST(YamlAccess, NumbersAndTheirChecks) {
   EXPECT_DOUBLE_EQ(d.non_negative_or("f", 9.0), 0.0);
   EXPECT_DOUBLE_EQ(d.number_or("zz", 4.0), 4.0);
   EXPECT_FALSE(d.optional_positive("zz").has_value());
-  auto e = error_of([&] { d.required_positive("b", "kg"); });
+  auto e = expect_input_error([&] { d.required_positive("b", "kg"); });
   EXPECT_EQ(e.where().line, 2);
   EXPECT_EQ(e.where().column, 4);
   EXPECT_EQ(e.where().key_path, "b");
   EXPECT_EQ(e.expected(), "a positive number (kg)");
   EXPECT_EQ(e.found(), "'-2'");
-  e = error_of([&] { d.required_number("d"); });  // quoted: text, not a number
+  e = expect_input_error([&] { d.required_number("d"); });  // quoted: text, not a number
   EXPECT_EQ(e.found(), "\"7\" (quoted, so text)");
   EXPECT_THROW(d.required_number("e"), core::InputError);  // not finite
   EXPECT_THROW(d.required_non_negative("b"), core::InputError);
@@ -46,7 +38,7 @@ TEST(YamlAccess, NumbersAndTheirChecks) {
 
 TEST(YamlAccess, MissingKeyIsLocatedAtTheMapping) {
   const YamlNode d = doc("top:\n  x: 1\n");
-  const auto e = error_of([&] { d.at("top").required_positive("mass", "kg"); });
+  const auto e = expect_input_error([&] { d.at("top").required_positive("mass", "kg"); });
   EXPECT_EQ(e.where().line, 2);
   EXPECT_EQ(e.where().column, 3);
   EXPECT_EQ(e.where().key_path, "top");
@@ -56,7 +48,7 @@ TEST(YamlAccess, MissingKeyIsLocatedAtTheMapping) {
 
 TEST(YamlAccess, EmptyValueIsLocatedAtItsKey) {
   const YamlNode d = doc("a:\nb: 2\n");
-  const auto e = error_of([&] { d.required_number("a"); });
+  const auto e = expect_input_error([&] { d.required_number("a"); });
   EXPECT_EQ(e.where().line, 1);
   EXPECT_EQ(e.found(), "nothing");
 }
@@ -65,16 +57,17 @@ TEST(YamlAccess, IntegersBoolsStringsEnums) {
   const YamlNode d = doc("n: 25\nm: 2.5\nt: true\nf: false\ns: hello\nk: dynamc\n");
   EXPECT_EQ(d.required_integer("n", 1), 25);
   EXPECT_EQ(d.integer_or("zz", 3, 0), 3);
-  EXPECT_EQ(error_of([&] { d.required_integer("m", 0); }).expected(), "a whole number >= 0");
+  EXPECT_EQ(expect_input_error([&] { d.required_integer("m", 0); }).expected(),
+            "a whole number >= 0");
   EXPECT_EQ(doc("n: 3000000000").integer_or("n", 1, 0, 4000000000LL), 3000000000LL);
-  EXPECT_EQ(error_of([&] { doc("n: 3000000000").integer_or("n", 1, 0); }).expected(),
+  EXPECT_EQ(expect_input_error([&] { doc("n: 3000000000").integer_or("n", 1, 0); }).expected(),
             "a whole number >= 0 and <= 2147483647");
   EXPECT_TRUE(d.bool_or("t", false));
   EXPECT_FALSE(d.bool_or("f", true));
-  EXPECT_EQ(error_of([&] { d.bool_or("s", true); }).expected(), "true or false");
+  EXPECT_EQ(expect_input_error([&] { d.bool_or("s", true); }).expected(), "true or false");
   EXPECT_EQ(d.required_string("s"), "hello");
   const std::vector<std::string> kinds = {"static", "decay", "dynamic"};
-  const auto e = error_of([&] { d.required_enum("k", kinds); });
+  const auto e = expect_input_error([&] { d.required_enum("k", kinds); });
   EXPECT_EQ(e.expected(), "one of: static, decay, dynamic (did you mean 'dynamic'?)");
   EXPECT_EQ(e.found(), "'dynamc'");
   EXPECT_EQ(d.enum_or("zz", kinds, 1), 1u);
@@ -89,7 +82,7 @@ TEST(YamlAccess, VectorsAndMatrices) {
           "m3: [[1, 0, 0], [0, 2, 0], [0, 0, 3]]\nneg: [1, 1, -1, 1, 1, 1]\n");
   EXPECT_EQ(d.required_vec3("v3"), Vec3(1, 2, 3));
   EXPECT_DOUBLE_EQ(d.vec6_or("v6", Vec6::Zero())[5], 6.0);
-  const auto e = error_of([&] { d.required_vec3("short", "m"); });
+  const auto e = expect_input_error([&] { d.required_vec3("short", "m"); });
   EXPECT_EQ(e.expected(), "a list of 3 numbers (m)");
   EXPECT_EQ(e.found(), "a list of 2");
   const Mat6 diag = d.at("v6").as_matrix6();
@@ -99,7 +92,7 @@ TEST(YamlAccess, VectorsAndMatrices) {
   EXPECT_DOUBLE_EQ(full(2, 5), 7.0);
   EXPECT_EQ(d.at("m3").as_matrix3_or_6().rows(), 3);
   EXPECT_EQ(d.at("full").as_matrix3_or_6().rows(), 6);
-  const auto n = error_of([&] { d.matrix6_or("neg", Mat6::Zero(), true); });
+  const auto n = expect_input_error([&] { d.matrix6_or("neg", Mat6::Zero(), true); });
   EXPECT_EQ(n.where().key_path, "neg[2]");
   EXPECT_EQ(n.where().column, 13);
   EXPECT_THROW(d.at("v3").as_matrix6(), core::InputError);
@@ -107,20 +100,20 @@ TEST(YamlAccess, VectorsAndMatrices) {
 
 TEST(YamlAccess, CheckKeys) {
   const YamlNode d = doc("colour: red\nsize: 2\n");
-  const auto e = error_of([&] { d.check_keys({"color", "size"}); });
+  const auto e = expect_input_error([&] { d.check_keys({"color", "size"}); });
   EXPECT_EQ(e.where().line, 1);
   EXPECT_EQ(e.where().column, 1);
   EXPECT_EQ(e.where().key_path, "colour");
   EXPECT_EQ(e.expected(), "one of: color, size (did you mean 'color'?)");
   EXPECT_EQ(e.found(), "'colour'");
   EXPECT_NO_THROW(d.check_keys({"colour", "size"}));
-  const auto far = error_of([&] { d.check_keys({"weight", "size"}); });
+  const auto far = expect_input_error([&] { d.check_keys({"weight", "size"}); });
   EXPECT_EQ(far.expected(), "one of: weight, size");
 }
 
 TEST(YamlAccess, DuplicateKeys) {
   const YamlNode d = doc("a: 1\nb: 2\na: 3\n");
-  const auto e = error_of([&] { d.check_keys({"a", "b"}); });
+  const auto e = expect_input_error([&] { d.check_keys({"a", "b"}); });
   EXPECT_EQ(e.where().line, 3);
   EXPECT_EQ(e.found(), "'a' again (first at line 1)");
 }
@@ -129,7 +122,7 @@ TEST(YamlAccess, ListItemsCarryTheirIndex) {
   const YamlNode d = doc("xs:\n  - {m: 1}\n  - {m: -1}\n");
   const auto items = d.at("xs").items();
   ASSERT_EQ(items.size(), 2u);
-  const auto e = error_of([&] { items[1].required_positive("m"); });
+  const auto e = expect_input_error([&] { items[1].required_positive("m"); });
   EXPECT_EQ(e.where().key_path, "xs[1].m");
   EXPECT_EQ(e.where().line, 3);
   EXPECT_EQ(e.where().column, 9);
@@ -137,18 +130,18 @@ TEST(YamlAccess, ListItemsCarryTheirIndex) {
 
 TEST(YamlAccess, ExactlyOneOf) {
   const YamlNode d = doc("{anchor: [0, 0, 0], body: x}");
-  const auto e = error_of([&] { d.exactly_one_of({"anchor", "body"}, "the end"); });
+  const auto e = expect_input_error([&] { d.exactly_one_of({"anchor", "body"}, "the end"); });
   EXPECT_EQ(e.where().key_path, "body");
   EXPECT_EQ(e.found(), "both 'anchor' and 'body'");
   EXPECT_EQ(doc("{body: x}").exactly_one_of({"anchor", "body"}, "the end"), "body");
-  EXPECT_EQ(error_of([&] {
+  EXPECT_EQ(expect_input_error([&] {
               doc("{q: 1}").exactly_one_of({"anchor", "body"}, "e");
             }).found(),
             "nothing");
 }
 
 TEST(YamlAccess, SyntaxErrorIsLocated) {
-  const auto e = error_of([] { parse_yaml("a: 1\n b: 2\n", "f.yaml"); });
+  const auto e = expect_input_error([] { parse_yaml("a: 1\n b: 2\n", "f.yaml"); });
   EXPECT_EQ(e.where().file, "f.yaml");
   EXPECT_EQ(e.where().line, 2);
   EXPECT_EQ(e.where().column, 3);
