@@ -294,6 +294,9 @@ void LineComponent::store_gauss_positions(const core::VecX& q) {
 }
 
 void LineComponent::start(double t_s, const core::VecX& q, const core::VecX& /*v*/) {
+  history_a_ = {};
+  history_b_ = {};
+  step_.valid = false;
   store_gauss_positions(q);
   // the initial acceleration already meets the current (the static state had its drag)
   update_water(t_s);
@@ -301,6 +304,54 @@ void LineComponent::start(double t_s, const core::VecX& q, const core::VecX& /*v
 
 void LineComponent::end_step(double /*t_s*/, const core::VecX& q, const core::VecX& /*v*/) {
   store_gauss_positions(q);
+  if (!step_.valid) return;
+  if (step_.h_s != history_h_s_) {
+    history_a_ = {};
+    history_b_ = {};
+    history_h_s_ = step_.h_s;
+  }
+  q_f_ = (1.0 - step_.alpha_f) * q + step_.alpha_f * step_.q_n;
+  for (auto* h : {&history_a_, &history_b_}) {
+    const bool a = h == &history_a_;
+    const core::Vec3 e =
+        a ? end_offset(end_a_, ref_a_, 0, q_f_) : end_offset(end_b_, ref_b_, elements(), q_f_);
+    h->before = h->last;
+    h->last = e;
+    h->count = std::min(h->count + 1, 2);
+  }
+  step_.valid = false;
+}
+
+core::Vec3 LineComponent::end_offset(const LineEndTarget& e, const core::Vec3& r_ref, int node,
+                                     const core::VecX& q_f) const {
+  const Target t = target(e, r_ref, q_f, step_.t_f_s, step_.ramp, false);
+  const int row = offset_ + 8 * node;
+  return core::Vec3(q_f(row), q_f(row + 2), q_f(row + 4)) - t.r;
+}
+
+void LineComponent::predict(double t_n_s, double h_s, double alpha_f, double ramp,
+                            const core::VecX& q_n, core::VecX& q) {
+  step_.t_f_s = t_n_s + (1.0 - alpha_f) * h_s;
+  step_.h_s = h_s;
+  step_.alpha_f = alpha_f;
+  step_.ramp = ramp;
+  step_.q_n = q_n;
+  step_.valid = true;
+  if (h_s != history_h_s_) return;
+  // The target at the residual time needs the bodies' predicted q_f (body ends).
+  q_f_ = (1.0 - alpha_f) * q + alpha_f * q_n;
+  auto place = [&](const LineEndTarget& e, const core::Vec3& r_ref, int node, const EndHistory& h) {
+    if (h.count == 0) return;
+    const core::Vec3 offset = h.count >= 2 ? core::Vec3(2.0 * h.last - h.before) : h.last;
+    const Target t = target(e, r_ref, q_f_, step_.t_f_s, ramp, false);
+    const int row = offset_ + 8 * node;
+    for (int i = 0; i < 3; ++i) {
+      const double r_f = t.r(i) + offset(i);
+      q(row + 2 * i) = (r_f - alpha_f * q_n(row + 2 * i)) / (1.0 - alpha_f);
+    }
+  };
+  place(end_a_, ref_a_, 0, history_a_);
+  place(end_b_, ref_b_, elements(), history_b_);
 }
 
 void LineComponent::begin_step(double t_n_s, double h_s, double alpha_f) {
@@ -328,27 +379,32 @@ void LineComponent::update_water(double t) {
   }
 }
 
+double LineComponent::lambda_at(const core::VecX& q, int k) const {
+  return t_ref_ * q(offset_ + k);
+}
+
+core::Vec3 LineComponent::node_vector(const core::VecX& q, int n, int first) const {
+  const int b = offset_ + 8 * n + first;
+  return core::Vec3(q(b), q(b + 2), q(b + 4));
+}
+
 double LineComponent::node_tension(const core::VecX& q, int n) const {
-  const core::VecX u = internal(q);
-  const int b = 8 * n;
-  return u(b + 6) * core::Vec3(u(b + 1), u(b + 3), u(b + 5)).norm();
+  return lambda_at(q, 8 * n + 6) * node_vector(q, n, 1).norm();
 }
 
 core::Vec3 LineComponent::node_position(const core::VecX& q, int n) const {
-  const core::VecX u = internal(q);
-  const int b = 8 * n;
-  return core::Vec3(u(b), u(b + 2), u(b + 4));
+  core::Vec3 r = node_vector(q, n, 0);
+  if (n == 0) r += ref_a_;
+  if (n == elements()) r += ref_b_;
+  return r;
 }
 
 double LineComponent::tension_a(const core::VecX& q) const {
-  const core::VecX u = internal(q);
-  return u(6) * core::Vec3(u(1), u(3), u(5)).norm();
+  return node_tension(q, 0);
 }
 
 double LineComponent::tension_b(const core::VecX& q) const {
-  const core::VecX u = internal(q);
-  const int b = 8 * elements();
-  return u(n_ - 1) * core::Vec3(u(b + 1), u(b + 3), u(b + 5)).norm();
+  return node_tension(q, elements());
 }
 
 core::Vec3 LineComponent::force_b(const core::VecX& q, double t_s, double ramp,

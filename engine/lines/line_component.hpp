@@ -93,6 +93,13 @@ class LineComponent : public system::Component {
   void set_node_loads(std::vector<NodeLoad> loads);
   const LineOutputs& outputs() const { return outputs_; }
   void begin_step(double t_n_s, double h_s, double alpha_f) override;
+  /// The end nodes: at the step's residual time the spring holds each one at its target
+  /// plus an offset F / k that follows the end force; the prediction puts it there, with
+  /// that offset extrapolated from the last two steps. Their own Taylor series would carry
+  /// the (-alpha_f / (1 - alpha_f))^n step-to-step mode of a nearly algebraic unknown
+  /// (docs/theory.md section 7), which no Newton matrix of an earlier step removes in one go.
+  void predict(double t_n_s, double h_s, double alpha_f, double ramp, const core::VecX& q_n,
+               core::VecX& q) override;
   void end_step(double t_s, const core::VecX& q, const core::VecX& v) override;
 
   int offset() const { return offset_; }
@@ -164,6 +171,28 @@ class LineComponent : public system::Component {
   double ramp_s_ = 0.0;
   std::vector<std::array<Vec3, kGaussPoints>> gauss_at_;  ///< per element, start of the step
   std::vector<FluidAtGauss> fluid_;                       ///< per element, this step
+  // the end predictor (predict / end_step): the step being taken, and per end the offset
+  // r - r_t of its node at the residual time of the last two steps
+  struct EndHistory {
+    core::Vec3 last = core::Vec3::Zero(), before = core::Vec3::Zero();
+    int count = 0;
+  };
+  struct StepContext {
+    double t_f_s = 0.0, h_s = 0.0, alpha_f = 0.0, ramp = 0.0;
+    core::VecX q_n;  ///< the state at the step's start
+    bool valid = false;
+  };
+  EndHistory history_a_, history_b_;
+  StepContext step_;
+  double history_h_s_ = 0.0;  ///< the step size of the history (a change restarts it)
+  /// Node `node`'s offset from its target at the residual time of step_, for states q_n, q.
+  core::Vec3 end_offset(const LineEndTarget& e, const core::Vec3& r_ref, int node,
+                        const core::VecX& q_f) const;
+  core::VecX q_f_;  ///< scratch: the state at the residual time (predict, end_step)
+  /// lambda (N) of local unknown k, and node n's (x, y, z) from local offset `first` (0: the
+  /// position as stored, without the end offsets' r_ref; 1: the tangent) in the state q
+  double lambda_at(const core::VecX& q, int k) const;
+  core::Vec3 node_vector(const core::VecX& q, int n, int first) const;
   bool has_water() const { return !current_.empty() || (waves_ && !waves_->calm()); }
   void store_gauss_positions(const core::VecX& q);
   /// The water's kinematics at the stored Gauss points at time t_s.

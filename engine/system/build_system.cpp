@@ -48,6 +48,11 @@ void System::begin_step(double t_n_s, double h_s, double alpha_f) {
   for (auto& c : components_) c->begin_step(t_n_s, h_s, alpha_f);
 }
 
+void System::predict(double t_n_s, double h_s, double alpha_f, double ramp, const core::VecX& q_n,
+                     core::VecX& q) {
+  for (auto& c : components_) c->predict(t_n_s, h_s, alpha_f, ramp, q_n, q);
+}
+
 void System::end_step(double t_s, const core::VecX& q, const core::VecX& v) {
   for (auto& c : components_) c->end_step(t_s, q, v);
 }

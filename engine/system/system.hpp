@@ -46,6 +46,8 @@ class System {
   /// Forward the time integrator's calls to every component (see Component).
   void start(double t_s, const core::VecX& q, const core::VecX& v);
   void begin_step(double t_n_s, double h_s, double alpha_f);
+  void predict(double t_n_s, double h_s, double alpha_f, double ramp, const core::VecX& q_n,
+               core::VecX& q);
   void end_step(double t_s, const core::VecX& q, const core::VecX& v);
 
   const std::vector<const bodies::BodyComponent*>& bodies() const { return bodies_; }

@@ -115,6 +115,7 @@ int GeneralizedAlpha::step(Kinematics& s, double h) {
       if (algebraic_[i]) q(k) = 2.0 * q_n(k) - q_previous_(k);
     }
   }
+  sys_.predict(s.t_s, h, af, ramp, q_n, q);
   core::VecX v(q.size()), a(q.size()), q_f(q.size()), v_f(q.size()), a_m(q.size());
   const double dv_dq = gamma / (beta * h), da_dq = 1.0 / (beta * h * h);
   double residual = 0.0, previous = std::numeric_limits<double>::infinity();
