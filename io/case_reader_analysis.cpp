@@ -98,10 +98,12 @@ model::Analysis read_analysis(const YamlNode& a, const model::Case& c) {
       a.enum_or("interaction", {"none", "iteration", "combined"}, 2));
   an.wave_drift = static_cast<model::WaveDrift>(
       a.enum_or("wave_drift", {"none", "mean", "newman", "full_qtf"}, 0));
+  if (!c.lines.empty() && an.type != model::AnalysisType::statics)
+    an.newton_tolerance = model::kLineNewtonTolerance;
   if (auto n = a.find("newton")) {
     n->expect_map("a mapping {tolerance, max_iterations, reuse_tangent, solver}");
     n->check_keys({"tolerance", "max_iterations", "reuse_tangent", "solver"});
-    an.newton_tolerance = n->positive_or("tolerance", 1e-8, "relative residual");
+    an.newton_tolerance = n->positive_or("tolerance", an.newton_tolerance, "relative residual");
     an.newton_max_iterations = static_cast<int>(n->integer_or("max_iterations", 25, 1));
     an.newton_reuse_tangent = n->bool_or("reuse_tangent", true);
     an.newton_solver =

@@ -75,11 +75,15 @@ def main():
         for n in (20, 5, 10, 40, 80):
             results[n] = run(fs, variant(base, n, None, tmp), os.path.join(tmp, "m%d.h5" % n))
         p20, t20 = results[20]
-        report("20 elements (tolerance 1e-8)", p20, t20)
-        loose = run(fs, variant(base, 20, "tolerance: 1.0e-6", tmp), os.path.join(tmp, "m20-loose.h5"))
-        report("20 elements (tolerance 1e-6)", *loose)
-        print("  tolerance 1e-6 against 1e-8: tension amplitude differs by %.4f %% (line1)"
-              % (100 * abs(loose[1]["line1"][1] / t20["line1"][1] - 1)))
+        report("20 elements (tolerance 1e-6)", p20, t20)
+        # the default tolerance of a line case against a much tighter one: what it costs in
+        # accuracy, and what a tighter one would cost in time
+        for tol in ("1.0e-8", "1.0e-10"):
+            tight = run(fs, variant(base, 20, "tolerance: " + tol, tmp),
+                        os.path.join(tmp, "m20-%s.h5" % tol))
+            report("20 elements (tolerance %s)" % tol.replace(".0", ""), *tight)
+            print("  %-28s tension amplitude of the default differs by %s" % ("", "  ".join(
+                "%s %.1e" % (n, abs(t20[n][1] / tight[1][n][1] - 1)) for n in LINES)))
         rtf = p20["simulated_s"] / p20["wall_s"]
         print("  against MoorDyn v2.7.1 (20 segments, quoted by issue 4): %.2f x its fastest stable"
               " setting (%.2f s), %.1f x its test-file setting (%.1f s); target 1.5 x"

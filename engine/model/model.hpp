@@ -253,6 +253,12 @@ enum class NewtonSolver { arrow, sparse_lu };
 
 /// Default generalised-alpha spectral radius of a case with lines (1 without lines).
 inline constexpr double kLineRhoInfinity = 0.8;
+/// Default Newton tolerance (scaled residual) of a time-domain case with lines (1e-8
+/// without lines). A line's force rows are measured by its reference tension T_ref, so 1e-6
+/// leaves ~1 N unbalanced at a node of a line at 1 MN; on the OC3 benchmark it moves the
+/// fairlead tension amplitude by 2e-7 of itself against 1e-10, and a tighter tolerance only
+/// makes the touchdown rows iterate (docs/validation.md, mooring lines).
+inline constexpr double kLineNewtonTolerance = 1e-6;
 
 struct Analysis {
   AnalysisType type = AnalysisType::dynamic;
@@ -268,7 +274,7 @@ struct Analysis {
   double decay_offset = 0.0;  ///< m, or rad for rotations
   // integrator and Newton (case-file extensions, see docs/usage.md)
   double rho_infinity = 1.0;       ///< generalised-alpha spectral radius; 1 = trapezoidal
-  double newton_tolerance = 1e-8;  ///< relative residual
+  double newton_tolerance = 1e-8;  ///< relative residual (kLineNewtonTolerance with lines)
   int newton_max_iterations = 25;
   bool newton_reuse_tangent = true;  ///< modified Newton (time/generalized_alpha.hpp)
   NewtonSolver newton_solver = NewtonSolver::arrow;

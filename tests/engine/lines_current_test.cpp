@@ -67,10 +67,12 @@ TEST(LinesCurrent, TautRiserCarriesTheMorisonDragOfAUniformCurrent) {
 
 // A steady current in a dynamic run is the same drag as in statics: started from the static
 // equilibrium at rest, the riser stays there (the line moves through nothing but the
-// current, whose drag the equilibrium already balances).
+// current, whose drag the equilibrium already balances). The Newton tolerance is set well
+// below the bound checked, which the default of a line case (1e-6) would only just meet.
 TEST(LinesCurrent, DynamicRunInASteadyCurrentStaysAtTheStaticEquilibrium) {
-  const auto c = fs::testing::case_from_yaml(
-      riser(20, "analysis: {type: dynamic, duration: 20, time_step: 0.1}\n"));
+  const auto c = fs::testing::case_from_yaml(riser(
+      20,
+      "analysis: {type: dynamic, duration: 20, time_step: 0.1, newton: {tolerance: 1.0e-9}}\n"));
   const fs::testing::Simulation sim(c);
   ASSERT_FALSE(sim.run.failure.has_value()) << sim.run.failure->what();
   const double t0 = sim.sys.lines().front()->tension_b(sim.statics.q);

@@ -208,13 +208,24 @@ TEST(CaseReader, DefaultsApplied) {
   EXPECT_DOUBLE_EQ(c.analysis.ramp_s, 0.0);
   EXPECT_EQ(c.analysis.interaction, model::Interaction::combined);
   EXPECT_EQ(c.analysis.wave_drift, model::WaveDrift::none);
-  // kBase has a line: numerical damping of its axial modes by default
+  // kBase has a line: numerical damping of its axial modes and a Newton tolerance measured
+  // against the line's tension by default (1 and 1e-8 without lines)
   ASSERT_FALSE(c.lines.empty());
   EXPECT_DOUBLE_EQ(c.analysis.rho_infinity, 0.8);
-  EXPECT_DOUBLE_EQ(c.analysis.newton_tolerance, 1e-8);
+  EXPECT_DOUBLE_EQ(c.analysis.newton_tolerance, 1e-6);
   EXPECT_TRUE(c.analysis.newton_reuse_tangent);
   EXPECT_EQ(c.analysis.newton_solver, model::NewtonSolver::arrow);
   EXPECT_EQ(c.analysis.newton_max_iterations, 25);
+}
+
+// Without lines: the trapezoidal rule and the bodies' tighter Newton tolerance.
+TEST(CaseReader, DefaultsWithoutLines) {
+  const std::string lines_block = kBase.substr(
+      kBase.find("line_types:"), kBase.find("connections:") - kBase.find("line_types:"));
+  const model::Case c = parse_case(edit(lines_block, ""), "case.yaml", kDataDir);
+  ASSERT_TRUE(c.lines.empty());
+  EXPECT_DOUBLE_EQ(c.analysis.rho_infinity, 1.0);
+  EXPECT_DOUBLE_EQ(c.analysis.newton_tolerance, 1e-8);
 }
 
 // kBase with Morison strips as the fpso's current load (`strips` is the text of the list).
