@@ -62,9 +62,21 @@ void read_prescribed(const YamlNode& p, model::LineEnd& end, const model::Case& 
 model::LineEnd read_line_end(const YamlNode& e, const model::Case& c, const std::string& base_dir) {
   e.expect_map(
       "a line end: {anchor: [x, y, z]}, {body: NAME, point: [x, y, z]} or {prescribed: ...}");
-  e.check_keys({"anchor", "body", "point", "prescribed"});
+  e.check_keys({"anchor", "body", "point", "prescribed", "rotational_stiffness", "direction"});
   model::LineEnd end;
   end.where = e.where();
+  if (auto k = e.find("rotational_stiffness")) {
+    end.rotational_stiffness_n_m_rad = k->as_positive("N m/rad");
+    end.rotational_where = k->where();
+    const YamlNode d = e.at("direction",
+                            "the end's clamped tangent direction [x, y, z] (with "
+                            "rotational_stiffness)");
+    const auto dir = d.as_vec3("-, global axes (body axes at a body end)");
+    if (!(dir.norm() > 0)) d.fail("a non-zero direction", "[0, 0, 0]");
+    end.direction = dir.normalized();
+  } else {
+    e.forbid("direction", "without rotational_stiffness (a pinned end has no direction)");
+  }
   const std::string kind = e.exactly_one_of({"anchor", "body", "prescribed"}, "the kind of end");
   if (kind == "anchor") {
     e.forbid("point", "with an anchor (the anchor is the point)");
@@ -119,6 +131,19 @@ model::Line read_line(const YamlNode& item, const model::Case& c, const std::str
   }
   int total_elements = 0;
   for (const auto& seg : line.segments) total_elements += seg.elements;
+  // a moment on the end's tangent needs bending stiffness to carry it into the line
+  auto type_of = [&](const model::Segment& seg) -> const model::LineType& {
+    return *std::find_if(c.line_types.begin(), c.line_types.end(),
+                         [&](const auto& lt) { return lt.name == seg.type; });
+  };
+  for (const auto* e : {&line.end_a, &line.end_b}) {
+    if (!(e->rotational_stiffness_n_m_rad > 0)) continue;
+    const model::Segment& seg = e == &line.end_a ? line.segments.front() : line.segments.back();
+    if (!(type_of(seg).ei_n_m2 > 0))
+      throw core::InputError(e->rotational_where,
+                             "a line type with bending stiffness (ei > 0) at this end",
+                             "line type " + seg.type + " with ei = 0");
+  }
   if (auto list = item.find("attachments")) {
     for (const auto& a : list->items("a list of {node, mass, weight_in_water}")) {
       a.expect_map("an attachment {node, mass, weight_in_water}");

@@ -264,6 +264,51 @@ void LineComponent::assemble(const system::State& s, system::Assembly& out) cons
   }
   assemble_end(end_a_, ref_a_, 0, k_a_, s, out);
   assemble_end(end_b_, ref_b_, elements(), k_b_, s, out);
+  assemble_end_rotation(end_a_, 0, s, out);
+  assemble_end_rotation(end_b_, elements(), s, out);
+}
+
+void LineComponent::assemble_end_rotation(const LineEndTarget& e, int node, const system::State& s,
+                                          system::Assembly& out) const {
+  const double kr = e.rotational_stiffness_n_m_rad;
+  if (!(kr > 0)) return;
+  const int local = 8 * node + 1;  // x' at local, y' at local + 2, z' at local + 4
+  const int row = offset_ + local;
+  const core::Vec3 r1(s.q(row), s.q(row + 2), s.q(row + 4));
+  const double len = std::max(r1.norm(), 1e-12);
+  const core::Vec3 tau = r1 / len;
+  core::Vec3 d = e.direction;
+  core::Mat36 jd = core::Mat36::Zero();  // d(R d_b)/dq of a body end
+  std::optional<bodies::Pose> pose;
+  if (e.kind == model::LineEndKind::body) {
+    pose = bodies::make_pose(s.q.segment<6>(*e.body_offset));
+    d = bodies::point_position(*pose, e.direction) - pose->q.head<3>();
+    jd = bodies::point_jacobian(*pose, e.direction);
+    jd.leftCols<3>().setZero();  // a direction does not move with the body's translation
+  }
+  const core::Mat3 p = core::Mat3::Identity() - tau * tau.transpose();
+  const core::Vec3 g = -(kr / len) * (p * d);  // dE/dr'
+  const core::Vec3 f = kr * (tau - d);         // -dE/dd
+  for (int i = 0; i < 3; ++i) {
+    out.residual(row + 2 * i) += g(i);
+    out.scale(row + 2 * i) += std::abs(g(i));
+  }
+  if (pose) out.add_residual(*e.body_offset, -jd.transpose() * f);
+  if (!out.with_tangent()) return;
+  const core::Mat3 k_tt =
+      (kr / (len * len)) * (tau.dot(d) * p + tau * (p * d).transpose() + (p * d) * tau.transpose());
+  solve::ArrowBlock& blk = out.K.blocks[static_cast<std::size_t>(block_index(out))];
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) blk.band(local + 2 * i, local + 2 * j) += k_tt(i, j);
+  if (!pose) return;
+  const int b = *e.body_offset;
+  const core::Mat36 k_tb = -(kr / len) * p * jd;  // d g / d q_body
+  for (int i = 0; i < 3; ++i) {
+    blk.lower_coupling.block<1, 6>(local + 2 * i, b) += k_tb.row(i);
+    blk.upper_coupling.block<6, 1>(b, local + 2 * i) += k_tb.row(i).transpose();
+  }
+  out.K.body.block<6, 6>(b, b) +=
+      kr * jd.transpose() * jd - bodies::point_hessian(*pose, e.direction, f);
 }
 
 void LineComponent::set_node_loads(std::vector<NodeLoad> loads) {

@@ -21,6 +21,13 @@
 // end's rest point plus ramp * motion(t) in dynamics (the rest point in statics); a body
 // point r_p = x_b + R p, whose spring force k (r_node - r_p) acts on the body (exact tangents
 // through bodies::point_jacobian / point_hessian).
+//
+// A rotational end spring (risers with bending stiffness) acts on the end node's tangent
+// unknowns r' with the energy E = k_r |tau - d|^2 / 2, tau = r' / |r'|, d the clamped
+// direction (R d_b at a body end): residual dE/dr' = -(k_r / |r'|) P d with P = I - tau tau^T
+// (the moment k_r sin(angle) for an angle between tau and d), tangent
+// k_r / |r'|^2 [(tau . d) P + tau d^T P + P d tau^T]; at a body end the reaction
+// -J_d^T k_r (tau - d) on the body's angles, J_d = d(R d_b)/dq.
 
 #include <memory>
 #include <optional>
@@ -64,6 +71,9 @@ struct LineEndTarget {
   std::optional<int> body_offset;           ///< the body's first coordinate (body ends)
   core::Vec6 body_q0 = core::Vec6::Zero();  ///< the body's initial coordinates (m, rad)
   model::LineEnd motion;                    ///< prescribed motion (harmonic or time series)
+  /// rotational spring on the end's tangent (model::LineEnd): N m/rad, 0 = pinned
+  double rotational_stiffness_n_m_rad = 0.0;
+  core::Vec3 direction = core::Vec3::UnitX();  ///< unit; body axes for a body end
 };
 
 class LineComponent : public system::Component {
@@ -146,6 +156,9 @@ class LineComponent : public system::Component {
   void element_state(const system::State& s, int e, ElementState& st) const;
   void assemble_end(const LineEndTarget& e, const core::Vec3& r_ref, int node, double k,
                     const system::State& s, system::Assembly& out) const;
+  /// The rotational end spring of e at node `node`, if it has one.
+  void assemble_end_rotation(const LineEndTarget& e, int node, const system::State& s,
+                             system::Assembly& out) const;
 
   std::string name_;
   std::vector<LineSegmentSpec> segments_;

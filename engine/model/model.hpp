@@ -194,6 +194,13 @@ struct LineEnd {
   double phase_rad = 0.0;
   std::vector<double> time_s;
   std::vector<Vec3> offsets_m;
+  /// Rotational spring on the line's tangent at this end (risers with bending stiffness):
+  /// energy k |tau - d|^2 / 2 with tau the unit tangent dr/ds (pointing from end a towards
+  /// end b) and d `direction` (global; body axes for a body end, turning with the body);
+  /// k ~ the moment per radian for small angles, N m/rad. 0: a pinned end.
+  double rotational_stiffness_n_m_rad = 0.0;
+  Vec3 direction = Vec3::Zero();  ///< unit
+  core::SourceLocation rotational_where;
   core::SourceLocation where;
 };
 

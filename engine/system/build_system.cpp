@@ -151,6 +151,8 @@ int add_line(const model::Case& c, const model::Line& line,
     t.kind = e.kind;
     t.point_m = e.point_m;
     t.motion = e;
+    t.rotational_stiffness_n_m_rad = e.rotational_stiffness_n_m_rad;
+    if (t.rotational_stiffness_n_m_rad > 0) t.direction = e.direction;
     start = e.point_m;
     if (e.kind == model::LineEndKind::body) {
       t.body_offset = offset_of.at(e.body);

@@ -4,6 +4,7 @@
 // convergence of the mid-span deflection with the element count.
 #include <gtest/gtest.h>
 
+#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -90,9 +91,14 @@ struct Solved {
   double span, mid_deflection, shape_error;  // m, m, max |w_FE - w| over the nodes, m
   double reference_mid;                      // the closed form at mid-span, m
   double horizontal_force;                   // the line's pull on the body along x, N
+  double slope_a;                            // w'(0): -z' of the line's tangent at end a
+  std::vector<double> x, w;                  // every node's span coordinate and deflection, m
 };
 
-Solved solve_riser(double ei, int elements) {
+// k_rot > 0: end a's tangent held horizontal (along +x) by a rotational spring, N m/rad.
+Solved solve_riser(double ei, int elements, double k_rot = 0.0) {
+  const std::string rotation =
+      k_rot > 0 ? ", rotational_stiffness: " + num(k_rot) + ", direction: [1, 0, 0]" : "";
   const double x0 = kLength * (1 + kTension / kEa);
   const std::string yaml = R"(floatsweep: 1
 name: tensioned-riser
@@ -113,8 +119,8 @@ line_types:
 lines:
   - name: riser
     end_a: {anchor: [0, 0, )" +
-                           num(kDepth) +
-                           R"(]}
+                           num(kDepth) + "]" + rotation +
+                           R"(}
     end_b: {body: puller, point: [0, 0, 0]}
     segments: [{type: riser, length: )" +
                            num(kLength) + ", elements: " + std::to_string(elements) + R"(}]
@@ -155,6 +161,12 @@ analysis: {type: static}
         std::max(out.shape_error, std::abs(deflection(r) - beam.deflection(r.x() - a.x())));
   }
   out.horizontal_force = line.force_b(res.q).x();
+  for (int n = 0; n <= elements; ++n) {
+    out.x.push_back(node(n).x() - a.x());
+    out.w.push_back(deflection(node(n)));
+  }
+  const int t0 = line.offset() + 5;  // z' of node 0
+  out.slope_a = -res.q(t0) / std::hypot(res.q(line.offset() + 1), res.q(t0));
   return out;
 }
 
@@ -192,6 +204,79 @@ TEST(LinesBending, TensionedBeamDeflectionMatchesClosedForm) {
     EXPECT_LT(s.shape_error, 5e-3 * s.reference_mid) << "k X / 2 = " << kx2;
     // bending matters here: the string alone would be far off
     EXPECT_GT(rel(string, s.reference_mid), 0.1);
+  }
+}
+
+// ---------------------------------------------------------------- a rotational end spring
+// The same beam with end a held by a rotational spring k_r on its slope: the variation of
+//   Pi = int (EI w''^2 / 2 + H w'^2 / 2 - q w) dx + k_r w'(0)^2 / 2
+// gives EI w'''' - H w'' = q with w(0) = w(X) = 0, EI w''(X) = 0 (the pin) and the natural
+// condition EI w''(0) = k_r w'(0). General solution w = c0 + c1 x + c2 cosh kx + c3 sinh kx
+// - q x^2 / (2 H); the four conditions are four linear equations in c (solved here).
+struct SpringEndBeam {
+  double span, q, h, ei, k_rot;
+  Eigen::Vector4d c() const {
+    const double k = std::sqrt(h / ei), X = span;
+    Eigen::Matrix4d m;
+    Eigen::Vector4d rhs;
+    m << 1, 0, 1, 0,                                               //
+        1, X, std::cosh(k * X), std::sinh(k * X),                  //
+        0, 0, k * k * std::cosh(k * X), k * k * std::sinh(k * X),  //
+        0, -k_rot, ei * k * k, -k_rot * k;
+    rhs << 0, q * X * X / (2 * h), q / h, ei * q / h;
+    return m.fullPivLu().solve(rhs);
+  }
+  double deflection(double x) const {
+    const Eigen::Vector4d cc = c();
+    const double k = std::sqrt(h / ei);
+    return cc(0) + cc(1) * x + cc(2) * std::cosh(k * x) + cc(3) * std::sinh(k * x) -
+           q * x * x / (2 * h);
+  }
+  double slope_at_a() const {
+    const Eigen::Vector4d cc = c();
+    return cc(1) + cc(3) * std::sqrt(h / ei);
+  }
+};
+
+TEST(LinesBending, SpringEndBeamHasItsLimits) {
+  // the reference against the pinned closed form (k_r -> 0) and the equation's conditions
+  const double X = 100, q = 100, h = 1e6, ei = 2.5e9;
+  const SpringEndBeam soft{X, q, h, ei, 1e-6};
+  const TensionedBeam pinned{X, q, h, ei};
+  for (const double x : {10.0, 50.0, 90.0})
+    EXPECT_NEAR(soft.deflection(x), pinned.deflection(x), 1e-9 * pinned.deflection(50));
+  const SpringEndBeam held{X, q, h, ei, 3e7};
+  const double d = 1e-3;
+  auto w = [&](double x) { return held.deflection(x); };
+  const double w1 = (w(d) - w(-d)) / (2 * d), w2 = (w(d) - 2 * w(0) + w(-d)) / (d * d);
+  EXPECT_NEAR(w(0), 0.0, 1e-12);
+  EXPECT_NEAR(w(X), 0.0, 1e-9);
+  EXPECT_NEAR(ei * w2, held.k_rot * w1, 1e-5 * held.k_rot * std::abs(w1));
+  EXPECT_NEAR(w1, held.slope_at_a(), 1e-6 * std::abs(w1));
+}
+
+TEST(LinesBending, RotationalEndSpringMatchesTheBeamWithASpringSupport) {
+  // k X / 2 = 1; k_r from a soft spring (the end still turns by a good part of the pinned
+  // slope) to a nearly clamped end
+  const double k = 2.0 / kLength, ei = kTension / (k * k);
+  const double pinned_slope = SpringEndBeam{kLength, kWeight, kTension, ei, 1e-9}.slope_at_a();
+  for (const double k_rot : {0.3 * ei * k, 3.0 * ei * k, 1e4 * ei * k}) {
+    const Solved s = solve_riser(ei, 20, k_rot);
+    const SpringEndBeam beam{s.span, kWeight * kLength / s.span, kTension, ei, k_rot};
+    double shape = 0, w_max = 0;
+    for (std::size_t n = 0; n < s.x.size(); ++n) {
+      shape = std::max(shape, std::abs(s.w[n] - beam.deflection(s.x[n])));
+      w_max = std::max(w_max, std::abs(beam.deflection(s.x[n])));
+    }
+    const double slope = beam.slope_at_a();
+    std::printf(
+        "[lines-bend] rotational end spring %.3g N m/rad: slope at a %.6e (closed form %.6e, "
+        "pinned %.6e), shape error %.2e of the largest deflection %.5f m\n",
+        k_rot, s.slope_a, slope, pinned_slope, shape / w_max, w_max);
+    EXPECT_LT(shape, 1e-3 * w_max) << k_rot;
+    EXPECT_NEAR(s.slope_a, slope, 1e-3 * std::abs(pinned_slope)) << k_rot;
+    // the spring really holds the end: its slope is well below the pinned beam's
+    EXPECT_LT(std::abs(slope), 0.9 * std::abs(pinned_slope)) << k_rot;
   }
 }
 

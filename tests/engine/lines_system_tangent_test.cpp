@@ -38,6 +38,23 @@ lines:
 analysis: {type: dynamic, duration: 10, time_step: 0.1}
 )";
 
+// The same with bending stiffness and a rotational spring at both ends: the anchor's tangent
+// clamped to a fixed direction, the body end's to a direction that turns with the body.
+std::string with_rotational_springs() {
+  std::string text = kLineOnBody;
+  auto replace = [&](const std::string& from, const std::string& to) {
+    text.replace(text.find(from), from.size(), to);
+  };
+  replace("ca_tangential: 0.2}", "ca_tangential: 0.2, ei: 2.0e7}");
+  replace("end_a: {anchor: [250, 40, -150]}",
+          "end_a: {anchor: [250, 40, -150], rotational_stiffness: 3.0e6, direction: [-1, 0.1, "
+          "0.4]}");
+  replace("end_b: {body: buoy, point: [10, 3, -20]}",
+          "end_b: {body: buoy, point: [10, 3, -20], rotational_stiffness: 5.0e6, direction: "
+          "[-0.6, -0.2, 1]}");
+  return text;
+}
+
 using fs::core::MatX;
 using fs::core::VecX;
 
@@ -60,8 +77,8 @@ double tangent_error(const fs::engine::system::System& sys, const VecX& q, const
   return worst;
 }
 
-TEST(LinesSystemTangent, LineOnABodyMatchesFiniteDifferences) {
-  const auto sys = fs::engine::system::build_system(fs::testing::case_from_yaml(kLineOnBody));
+void check_tangents(const std::string& yaml, const char* label) {
+  const auto sys = fs::engine::system::build_system(fs::testing::case_from_yaml(yaml));
   const int n = sys.size();
   ASSERT_EQ(n, 6 + 8 * 5 - 1);
   // a perturbed state away from the catenary start, moving
@@ -101,12 +118,19 @@ TEST(LinesSystemTangent, LineOnABodyMatchesFiniteDifferences) {
   for (int k = 0; k < n; ++k) {
     e_ks = std::max(e_ks, (fd_static.col(k) - k_static.col(k)).norm() / k_static.col(k).norm());
   }
-  std::printf("[tangent] line on a body: K %.2e (statics %.2e), C %.2e, M %.2e\n", e_k, e_ks, e_c,
-              e_m);
+  std::printf("[tangent] %s: K %.2e (statics %.2e), C %.2e, M %.2e\n", label, e_k, e_ks, e_c, e_m);
   EXPECT_LT(e_m, 1e-6);
   EXPECT_LT(e_c, 1e-5);
   EXPECT_LT(e_k, 1e-5);
   EXPECT_LT(e_ks, 1e-5);
+}
+
+TEST(LinesSystemTangent, LineOnABodyMatchesFiniteDifferences) {
+  check_tangents(kLineOnBody, "line on a body");
+}
+
+TEST(LinesSystemTangent, RotationalEndSpringsMatchFiniteDifferences) {
+  check_tangents(with_rotational_springs(), "rotational end springs");
 }
 
 }  // namespace
