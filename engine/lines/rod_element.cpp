@@ -276,8 +276,10 @@ void add_seabed(double length_m, const RodProperties& rod, const SeabedContact& 
   }
 }
 
-ElementOutput rod_element(double length_m, const RodProperties& rod, const SeabedContact& seabed,
-                          const ElementState& state, const FluidAtGauss* fluid, bool dynamics) {
+// AVX2 and baseline clones, as rod_element_residual (rod_residual.cpp).
+__attribute__((target_clones("arch=x86-64-v3", "default"))) ElementOutput rod_element(
+    double length_m, const RodProperties& rod, const SeabedContact& seabed,
+    const ElementState& state, const FluidAtGauss* fluid, bool dynamics) {
   if (!(seabed.friction >= 0.0))
     throw std::invalid_argument("rod element: sea-floor friction must be >= 0");
   const double L = length_m, ea = rod.ea_n, d = rod.diameter_m, rho_w = rod.water_density_kg_m3;
@@ -299,24 +301,42 @@ ElementOutput rod_element(double length_m, const RodProperties& rod, const Seabe
   // of each component: the loops below touch only those entries (not 3 x 15 shape matrices).
   const ElementShapes shapes(L);
   auto pos = [](int i, int l) { return position_index(i, l); };
-  // out(pos(i, l), pos(j, k)) += X_ij alpha_l beta_k
-  auto add_block = [&](ElementMatrix& m, const Mat3& x, const std::array<double, 4>& alpha,
+  // The position-position blocks accumulate over the Gauss points in a compact layout,
+  // [i][j][4 l + k] for the entry (pos(i, l), pos(j, k)), and go into the 15 x 15 matrices
+  // once per element: each Gauss point's term is then 16 contiguous products per (i, j).
+  struct Compact {
+    double v[3][3][16] = {};
+  };
+  Compact c_kstat, c_kdyn, c_damp, c_mass;
+  auto outer = [](const std::array<double, 4>& alpha, const std::array<double, 4>& beta,
+                  double* ab) {
+    for (int l = 0; l < 4; ++l)
+      for (int k = 0; k < 4; ++k) ab[4 * l + k] = alpha[l] * beta[k];
+  };
+  // m(pos(i, l), pos(j, k)) += X_ij alpha_l beta_k
+  auto add_block = [&](Compact& m, const Mat3& x, const std::array<double, 4>& alpha,
                        const std::array<double, 4>& beta) {
-    for (int j = 0; j < 3; ++j)
-      for (int k = 0; k < 4; ++k)
-        for (int i = 0; i < 3; ++i) {
-          const double xb = x(i, j) * beta[k];
-          for (int l = 0; l < 4; ++l) m(pos(i, l), pos(j, k)) += xb * alpha[l];
-        }
+    double ab[16];
+    outer(alpha, beta, ab);
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) {
+        const double xij = x(i, j);
+        for (int t = 0; t < 16; ++t) m.v[i][j][t] += xij * ab[t];
+      }
   };
   // the same for X = c I
-  auto add_diagonal = [&](ElementMatrix& m, double c, const std::array<double, 4>& alpha,
+  auto add_diagonal = [&](Compact& m, double c, const std::array<double, 4>& alpha,
                           const std::array<double, 4>& beta) {
-    for (int k = 0; k < 4; ++k)
-      for (int l = 0; l < 4; ++l) {
-        const double v = c * alpha[l] * beta[k];
-        for (int i = 0; i < 3; ++i) m(pos(i, l), pos(i, k)) += v;
-      }
+    double ab[16];
+    outer(alpha, beta, ab);
+    for (int i = 0; i < 3; ++i)
+      for (int t = 0; t < 16; ++t) m.v[i][i][t] += c * ab[t];
+  };
+  auto scatter = [&](const Compact& m, ElementMatrix& out_m) {
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j)
+        for (int l = 0; l < 4; ++l)
+          for (int k = 0; k < 4; ++k) out_m(pos(i, l), pos(j, k)) += m.v[i][j][4 * l + k];
   };
   // residual(pos(i, l)) += f_i alpha_l
   auto add_force = [&](ElementVector& r, const Vec3& f, const std::array<double, 4>& alpha) {
@@ -348,8 +368,8 @@ ElementOutput rod_element(double length_m, const RodProperties& rod, const Seabe
     for (int m = 0; m < 3; ++m) out.residual_static(lambda_index(m)) += gv * P[m];
 
     ElementMatrix& ks = out.stiffness_static;
-    add_diagonal(ks, wl * rod.ei_n_m2, A2, A2);
-    add_diagonal(ks, wl * lam, A1, A1);
+    if (rod.ei_n_m2 != 0.0) add_diagonal(c_kstat, wl * rod.ei_n_m2, A2, A2);
+    add_diagonal(c_kstat, wl * lam, A1, A1);
     const double cg = wl * (1 - lam / ea);
     for (int m = 0; m < 3; ++m) {
       for (int i = 0; i < 3; ++i) {
@@ -380,11 +400,11 @@ ElementOutput rod_element(double length_m, const RodProperties& rod, const Seabe
     qd += c_n * v_n.norm() * v_n + c_t * std::abs(vt) * vt * tau;
     add_force(out.residual_dynamic, wl * (m * r_tt - qd), A);
 
-    add_block(out.mass, wl * m, A, A);
+    add_block(c_mass, wl * m, A, A);
     // dq/dv for v = u - r_t, so dR/dr_t = +dq/dv
     const Mat3 dn = quadratic_drag_jacobian(c_n, v_n);
     const Mat3 dq_dv = dn * nn + 2 * c_t * std::abs(vt) * tt;
-    add_block(out.damping, wl * dq_dv, A, A);
+    add_block(c_damp, wl * dq_dv, A, A);
 
     // Dependence on the direction tau(r'): d tau / d r' = N / |r'|.
     const Mat3 dtau = nn / stretch;
@@ -394,7 +414,13 @@ ElementOutput rod_element(double length_m, const RodProperties& rod, const Seabe
     dres_dtau -= rho_w * area * (rod.ca_tangential - rod.ca_normal) * d_ttb(af);
     dres_dtau -= dn * (-d_ttb(v));  // v_n = v - tau (tau . v)
     dres_dtau -= c_t * std::abs(vt) * (vt * I + 2 * tau * v.transpose());  // |vt| vt tau
-    add_block(out.stiffness_dynamic, wl * dres_dtau * dtau, A, A1);
+    add_block(c_kdyn, wl * dres_dtau * dtau, A, A1);
+  }
+  scatter(c_kstat, out.stiffness_static);
+  if (dynamics) {
+    scatter(c_kdyn, out.stiffness_dynamic);
+    scatter(c_damp, out.damping);
+    scatter(c_mass, out.mass);
   }
 
   if (seabed.enabled) add_seabed(L, rod, seabed, state, dynamics, &out);
