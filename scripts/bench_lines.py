@@ -38,8 +38,10 @@ def variant(base_text, elements, newton, tmp, duration=3600):
 
 
 def run(fs, case, out):
+    # one core, as issue 4's target and MoorDyn's figures are
+    env = dict(os.environ, OMP_NUM_THREADS="1")
     r = subprocess.run([fs, "run", case, "-o", out, "--quiet", "--profile"],
-                       capture_output=True, text=True, check=True)
+                       capture_output=True, text=True, check=True, env=env)
     profile = json.loads(r.stdout.strip().splitlines()[-1])
     tensions = {}
     with h5py.File(out, "r") as h5:

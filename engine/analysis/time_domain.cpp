@@ -1,5 +1,7 @@
 #include "engine/analysis/time_domain.hpp"
 
+#include <omp.h>
+
 #include <cmath>
 
 #include "engine/time/generalized_alpha.hpp"
@@ -20,6 +22,9 @@ TimeDomainResult run_time_domain(system::System& sys, const model::Analysis& ana
   opts.max_iterations = analysis.newton_max_iterations;
   opts.ramp_s = analysis.ramp_s;
   opts.reuse_tangent = analysis.newton_reuse_tangent;
+  // the line blocks of the solve share the run's OpenMP threads (campaign --threads, or
+  // OMP_NUM_THREADS); the result does not depend on their number
+  opts.threads = omp_get_max_threads();
   opts.solver = analysis.newton_solver == model::NewtonSolver::sparse_lu
                     ? solve::SolverKind::sparse_lu
                     : solve::SolverKind::arrow;
