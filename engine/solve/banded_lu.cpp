@@ -7,8 +7,18 @@
 
 namespace floatsweep::engine::solve {
 
-std::optional<int> banded_lu_factor(BandMatrix& a, std::vector<int>& pivots,
-                                    std::vector<double>& work, double tolerance) {
+namespace {
+// y[0 .. n) -= a * x[0 .. n): the inner loop of the elimination and of both substitutions, on
+// storage that does not overlap (two columns of the band, a column and a piece of the right-hand
+// side)
+inline void subtract_scaled(double* __restrict y, const double* __restrict x, double a, int n) {
+  for (int i = 0; i < n; ++i) y[i] -= x[i] * a;
+}
+}  // namespace
+
+// Compiled for AVX2 and the baseline, chosen when the program loads (rod_residual.cpp).
+__attribute__((target_clones("arch=x86-64-v3", "default"))) std::optional<int> banded_lu_factor(
+    BandMatrix& a, std::vector<int>& pivots, std::vector<double>& work, double tolerance) {
   const int n = a.size();
   const int kl = a.lower();
   const int ku = a.upper();
@@ -63,7 +73,7 @@ std::optional<int> banded_lu_factor(BandMatrix& a, std::vector<int>& pivots,
         double* cc = column(c);
         const double u = cc[j];
         if (u == 0.0) continue;
-        for (int i = j + 1; i <= j + km; ++i) cc[i] -= cj[i] * u;
+        subtract_scaled(cc + j + 1, cj + j + 1, u, km);
       }
     }
   }
@@ -87,15 +97,7 @@ void band_solve_aids(const BandMatrix& lu, const std::vector<int>& pivots, BandS
   aids.upper = std::min(kv, lu.upper() + reach);
 }
 
-namespace {
-// y[0 .. n) -= a * x[0 .. n): the inner loop of both substitutions, on storage that does
-// not overlap (a column of the factors, a piece of the right-hand side)
-inline void subtract_scaled(double* __restrict y, const double* __restrict x, double a, int n) {
-  for (int i = 0; i < n; ++i) y[i] -= x[i] * a;
-}
-}  // namespace
-
-// Compiled for AVX2 and the baseline, chosen when the program loads (rod_residual.cpp).
+// AVX2 and baseline clones, as banded_lu_factor.
 __attribute__((target_clones("arch=x86-64-v3", "default"))) void banded_lu_solve(
     const BandMatrix& lu, const std::vector<int>& pivots, double* b, int first,
     const BandSolveAids* aids) {

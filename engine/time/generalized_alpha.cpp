@@ -119,7 +119,15 @@ int GeneralizedAlpha::step(Kinematics& s, double h) {
   core::VecX v(q.size()), a(q.size()), q_f(q.size()), v_f(q.size()), a_m(q.size());
   const double dv_dq = gamma / (beta * h), da_dq = 1.0 / (beta * h * h);
   double residual = 0.0, previous = std::numeric_limits<double>::infinity();
-  double last_step = 1.0;  // largest relative size of the last Newton increment
+  // largest relative size of the last Newton increment: computed only when the residual has
+  // not converged (most steps never need it)
+  auto last_step = [&]() {
+    if (dq_.size() != q.size()) return 1.0;
+    return (dq_.cwiseAbs().array() /
+            (sys_.magnitudes().array() + q.cwiseAbs().array() + (q - q_n).cwiseAbs().array()))
+        .maxCoeff();
+  };
+  dq_.resize(0);
   int worst = 0;
   // a factorisation of an earlier step is kept while it converges fast (reuse_tangent)
   bool fresh = !(options_.reuse_tangent && solver_.factored() && factored_h_ == h);
@@ -142,7 +150,7 @@ int GeneralizedAlpha::step(Kinematics& s, double h) {
                                  "the state is no longer finite (NaN or infinity)");
     }
     // Converged, or the increments have reached round-off and cannot improve the residual.
-    if (residual <= options_.tolerance || last_step < kRoundOffStep) {
+    if (residual <= options_.tolerance || last_step() < kRoundOffStep) {
       a_previous_ = s.a;
       q_previous_ = s.q;
       previous_h_ = h;
@@ -169,12 +177,9 @@ int GeneralizedAlpha::step(Kinematics& s, double h) {
       factored_h_ = h;
       ++total_factorisations_;
     }
-    const core::VecX dq = solver_.solve(assembly_.residual);
+    dq_ = solver_.solve(assembly_.residual);
     solve_s_ += std::chrono::duration<double>(Clock::now() - t0).count();
-    last_step = (dq.cwiseAbs().array() /
-                 (sys_.magnitudes().array() + q.cwiseAbs().array() + (q - q_n).cwiseAbs().array()))
-                    .maxCoeff();
-    q -= dq;
+    q -= dq_;
     previous = residual;
     fresh = !options_.reuse_tangent;
   }

@@ -89,11 +89,12 @@ class GeneralizedAlpha {
   system::Assembly assembly_;
   solve::ArrowMatrix tangent_;
   solve::LinearSolver solver_;
-  double factored_h_ = 0.0;  ///< step size of the current factorisation (0: none)
-  core::VecX a_previous_;    ///< acceleration at the start of the last step (predictor)
+  double factored_h_ = 0.0;      ///< step size of the current factorisation (0: none)
+  core::VecX a_previous_;        ///< acceleration at the start of the last step (predictor)
   core::VecX q_previous_;        ///< coordinates at the start of the last step (predictor)
   std::vector<bool> algebraic_;  ///< coordinates without inertia (initial_acceleration)
   double previous_h_ = 0.0;
+  core::VecX dq_;           ///< the last Newton increment of the step (empty: none yet)
   std::vector<int> block_;  ///< partition of each body coordinate (its body's index)
   long total_iterations_ = 0, total_factorisations_ = 0;
   double assembly_s_ = 0.0, solve_s_ = 0.0;
