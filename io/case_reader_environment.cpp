@@ -35,14 +35,18 @@ model::Waves read_waves(const YamlNode& w) {
       waves.heading_deg = w.required_number("heading", "deg, direction of travel");
       return waves;
     case model::WaveSpectrum::jonswap:
-      w.check_keys({"spectrum", "hs", "tp", "gamma", "heading", "omega_min", "omega_max",
-                    "components", "seed"},
+      w.check_keys({"spectrum", "hs", "tp", "gamma", "normalisation", "heading", "omega_min",
+                    "omega_max", "components", "seed"},
                    "(keys of a JONSWAP sea)");
+      // exact (default): the variance is Hs^2/16; dnv: DNV-RP-C205's A = 1 - 0.287 ln gamma.
+      waves.normalisation =
+          static_cast<model::WaveNormalisation>(w.enum_or("normalisation", {"exact", "dnv"}, 0));
       break;
     case model::WaveSpectrum::pierson_moskowitz:
+      // Pierson-Moskowitz is exact in both normalisations: the key would mean nothing.
       w.check_keys(
           {"spectrum", "hs", "tp", "heading", "omega_min", "omega_max", "components", "seed"},
-          "(keys of a Pierson-Moskowitz sea; gamma is JONSWAP's)");
+          "(keys of a Pierson-Moskowitz sea; gamma and normalisation are JONSWAP's)");
       break;
   }
   waves.hs_m = w.required_positive("hs", "m, significant wave height");

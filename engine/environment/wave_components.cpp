@@ -31,12 +31,14 @@ std::vector<WaveComponent> discretise(const model::Waves& waves, double water_de
   if (!(waves.tp_s > 0.0))
     throw core::InputError({{}, 0, 0, "environment.waves.tp"}, "a positive peak period",
                            std::to_string(waves.tp_s));
+  // Pierson-Moskowitz is gamma = 1, exact in both normalisations.
   const double gamma = waves.spectrum == model::WaveSpectrum::jonswap ? waves.gamma : 1.0;
+  const JonswapSpectrum spectrum(waves.hs_m, waves.tp_s, gamma, waves.normalisation);
   const auto drawn = draw_components(waves.omega_min_rad_s, waves.omega_max_rad_s, waves.components,
                                      BinSpacing::linear, waves.seed);
   out.reserve(drawn.size());
   for (const auto& d : drawn) {
-    const double s = jonswap(d.frequency, waves.hs_m, waves.tp_s, gamma);
+    const double s = spectrum(d.frequency);
     out.push_back({d.frequency, std::sqrt(2.0 * s * d.bin_width), d.phase_rad,
                    wavenumber(d.frequency, water_depth_m, g_m_s2)});
   }

@@ -23,9 +23,10 @@ struct WaveComponent {
 /// - jonswap, pierson_moskowitz: `components` bins of equal width over
 ///   [omega_min, omega_max]; in each bin a frequency drawn uniformly and a phase uniform on
 ///   [0, 2 pi), from std::mt19937_64(seed) in the order of random_components.hpp; amplitude
-///   sqrt(2 S(omega_j) d omega). Randomised frequencies keep the record from repeating after
-///   2 pi / d omega, and since omega_j is uniform in its bin the expected variance is exactly
-///   the integral of S over the range.
+///   sqrt(2 S(omega_j) d omega), S the JonswapSpectrum of wave_spectrum.hpp with the sea
+///   state's normalisation (Pierson-Moskowitz: gamma = 1). Randomised frequencies keep the
+///   record from repeating after 2 pi / d omega, and since omega_j is uniform in its bin the
+///   expected variance is exactly the integral of S over the range.
 /// Components are in increasing frequency. Throws core::InputError on an empty range or
 /// non-positive counts/periods (the case reader checks these first).
 /// @param water_depth_m h, m, for the wavenumbers

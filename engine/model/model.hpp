@@ -27,6 +27,12 @@ inline constexpr std::array<const char*, 6> kDofNames = {"surge", "sway",  "heav
 // ---------------------------------------------------------------- environment
 enum class WaveSpectrum { none, jonswap, pierson_moskowitz, regular };
 
+/// How JONSWAP's gamma-shape is scaled (docs/environment.md, section 1).
+enum class WaveNormalisation {
+  exact,  ///< computed so that the variance is Hs^2/16 (the default)
+  dnv     ///< DNV-RP-C205 3.5.5.2, A = 1 - 0.287 ln gamma (1.75 % low at gamma = 7)
+};
+
 struct Waves {
   WaveSpectrum spectrum = WaveSpectrum::none;
   double hs_m = 0.0;             ///< significant wave height
@@ -39,6 +45,8 @@ struct Waves {
   std::uint64_t seed = 1;
   double height_m = 0.0;  ///< regular waves: crest-to-trough height
   double period_s = 0.0;  ///< regular waves: period
+  /// JONSWAP only: how the spectrum is scaled (exact: its variance is Hs^2/16)
+  WaveNormalisation normalisation = WaveNormalisation::exact;
 };
 
 enum class WindSpectrum { none, api, npd, constant };

@@ -57,6 +57,28 @@ TEST(WaveComponents, VarianceIsHsSquaredOver16) {
   }
 }
 
+TEST(WaveComponents, NormalisationScalesTheAmplitudesOnly) {
+  // dnv against exact: the same frequencies and phases, amplitudes in the ratio
+  // sqrt(A_dnv / A_exact); Pierson-Moskowitz is the same in both.
+  for (double gamma : {1.0, 3.3, 7.0}) {
+    auto w = jonswap_sea(9);
+    w.gamma = gamma;
+    if (gamma == 1.0) w.spectrum = fm::WaveSpectrum::pierson_moskowitz;
+    const auto exact = fe::discretise(w, 1000.0, kG);
+    w.normalisation = fm::WaveNormalisation::dnv;
+    const auto dnv = fe::discretise(w, 1000.0, kG);
+    const double ratio =
+        std::sqrt(fe::jonswap_dnv_normalisation(gamma) / fe::jonswap_exact_normalisation(gamma));
+    ASSERT_EQ(exact.size(), dnv.size());
+    for (std::size_t j = 0; j < exact.size(); ++j) {
+      EXPECT_EQ(exact[j].omega_rad_s, dnv[j].omega_rad_s);
+      EXPECT_EQ(exact[j].phase_rad, dnv[j].phase_rad);
+      EXPECT_NEAR(dnv[j].amplitude_m, ratio * exact[j].amplitude_m, 1e-13 * exact[j].amplitude_m)
+          << "gamma " << gamma << " component " << j;
+    }
+  }
+}
+
 TEST(WaveComponents, SameSeedSameRecordOtherSeedAnother) {
   const auto a = fe::discretise(jonswap_sea(5), 300.0, kG);
   const auto b = fe::discretise(jonswap_sea(5), 300.0, kG);
@@ -189,7 +211,7 @@ TEST(WaveComponents, WelchSpectrumOfTheRecordMatchesTheTarget) {
   double d_omega = 0.0;
   const auto psd = welch(eta, dt, segment, &d_omega);
   const double wp = 2.0 * kPi / w.tp_s;
-  auto target = [&](double om) { return fe::jonswap(om, w.hs_m, w.tp_s, w.gamma); };
+  const fe::JonswapSpectrum target(w.hs_m, w.tp_s, w.gamma, w.normalisation);
 
   // (1) The band 0.8..1.25 omega_p (58 % of the variance): band sums agree within 3 %. The
   // record's variance in the band is fixed by the amplitudes (within 0.5 % of the target);

@@ -45,12 +45,14 @@ analysis: {type: dynamic, duration: 7200, time_step: 0.25, ramp: 50, output_inte
   EXPECT_NEAR(eta->statistics.std * eta->statistics.std / (hs * hs / 16.0), 1.0, 0.06);
   // Spectrum: the band 0.8..1.25 w_p of the Welch estimate against the target, 10 %.
   double est = 0.0, target = 0.0;
+  const floatsweep::engine::environment::JonswapSpectrum jonswap(
+      hs, tp, 3.3, floatsweep::model::WaveNormalisation::exact);  // the case's default
   const auto& sp = eta->spectrum;
   for (std::size_t i = 0; i < sp.omega_rad_s.size(); ++i) {
     const double w = sp.omega_rad_s[i];
     if (w < 0.8 * wp || w > 1.25 * wp) continue;
     est += sp.density[i];
-    target += floatsweep::engine::environment::jonswap(w, hs, tp, 3.3);
+    target += jonswap(w);
   }
   std::printf("wave record: variance / (Hs^2/16) = %.4f, peak band estimate / target = %.4f\n",
               eta->statistics.std * eta->statistics.std / (hs * hs / 16.0), est / target);

@@ -98,6 +98,7 @@ TEST(CaseReader, FullCaseLandsInTheModel) {
   EXPECT_EQ(env.waves.spectrum, model::WaveSpectrum::jonswap);
   EXPECT_DOUBLE_EQ(env.waves.hs_m, 12.19);
   EXPECT_DOUBLE_EQ(env.waves.gamma, 2.5);
+  EXPECT_EQ(env.waves.normalisation, model::WaveNormalisation::exact);
   EXPECT_DOUBLE_EQ(env.waves.heading_deg, 180.0);
   EXPECT_DOUBLE_EQ(env.waves.omega_max_rad_s, 1.2);
   EXPECT_EQ(env.waves.components, 100);
@@ -133,7 +134,7 @@ TEST(CaseReader, FullCaseLandsInTheModel) {
   EXPECT_DOUBLE_EQ(fpso.loads[2].series[1][5], 2.0e6);
 
   const auto& shuttle = c.bodies[1];
-  EXPECT_EQ(shuttle.where.line, 74);
+  EXPECT_EQ(shuttle.where.line, 75);
   EXPECT_EQ(shuttle.where.column, 5);
   EXPECT_EQ(shuttle.where.key_path, "bodies[1]");
   EXPECT_EQ(shuttle.hydro.body, 2);
@@ -248,6 +249,7 @@ TEST(CaseReader, WaveDefaultsByspectrum) {
       "  water_depth: 100\n  waves: {spectrum: jonswap, hs: 5, tp: 10, heading: 90}\n";
   auto c = parse_case(edit("  water_depth: 100\n", waves), "case.yaml", kDataDir);
   EXPECT_DOUBLE_EQ(c.environment.waves.gamma, 3.3);
+  EXPECT_EQ(c.environment.waves.normalisation, model::WaveNormalisation::exact);
   EXPECT_DOUBLE_EQ(c.environment.waves.omega_min_rad_s, 0.2);
   EXPECT_DOUBLE_EQ(c.environment.waves.omega_max_rad_s, 2.0);
   EXPECT_EQ(c.environment.waves.components, 100);
@@ -258,6 +260,15 @@ TEST(CaseReader, WaveDefaultsByspectrum) {
                  "case.yaml", kDataDir);
   EXPECT_EQ(c.environment.waves.spectrum, model::WaveSpectrum::regular);
   EXPECT_DOUBLE_EQ(c.environment.waves.period_s, 12.0);
+}
+
+TEST(CaseReader, JonswapNormalisationDnv) {
+  const auto c = parse_case(edit("  water_depth: 100\n",
+                                 "  water_depth: 100\n  waves: {spectrum: jonswap, hs: 5, tp: 10, "
+                                 "heading: 90, gamma: 7, normalisation: dnv}\n"),
+                            "case.yaml", kDataDir);
+  EXPECT_EQ(c.environment.waves.normalisation, model::WaveNormalisation::dnv);
+  EXPECT_DOUBLE_EQ(c.environment.waves.gamma, 7.0);
 }
 
 TEST(CaseReader, DecayOffsetInDegreesForRotations) {
@@ -609,7 +620,41 @@ TEST(CaseReaderErrors, GammaIsForJonswapOnly) {
                                "  water_depth: 100\n  waves: {spectrum: pierson_moskowitz, hs: 5, "
                                "tp: 10, heading: 0, gamma: 2}\n"));
   EXPECT_EQ(e.where().key_path, "environment.waves.gamma");
-  EXPECT_CONTAINS(e.expected(), "gamma is JONSWAP's");
+  EXPECT_CONTAINS(e.expected(), "gamma and normalisation are JONSWAP's");
+}
+
+TEST(CaseReaderErrors, NormalisationOtherThanExactOrDnv) {
+  const std::string text = edit("  water_depth: 100\n",
+                                "  water_depth: 100\n  waves: {spectrum: jonswap, hs: 5, tp: 10, "
+                                "heading: 0, normalisation: numerical}\n");
+  const auto e = error_of(text);
+  EXPECT_EQ(e.where().key_path, "environment.waves.normalisation");
+  EXPECT_EQ(e.where().line, line_of(text, "normalisation: numerical"));
+  EXPECT_EQ(e.where().column, column_of(text, "normalisation: numerical", "numerical"));
+  EXPECT_EQ(e.expected(), "one of: exact, dnv");
+}
+
+TEST(CaseReaderErrors, NormalisationIsForJonswapOnly) {
+  // Pierson-Moskowitz is exact in both forms; regular waves have no spectrum.
+  std::string text = edit("  water_depth: 100\n",
+                          "  water_depth: 100\n  waves: {spectrum: pierson_moskowitz, hs: 5, "
+                          "tp: 10, heading: 0, normalisation: dnv}\n");
+  auto e = error_of(text);
+  EXPECT_EQ(e.where().key_path, "environment.waves.normalisation");
+  EXPECT_EQ(e.where().line, line_of(text, "normalisation: dnv"));
+  EXPECT_CONTAINS(e.expected(), "gamma and normalisation are JONSWAP's");
+  text = edit("  water_depth: 100\n",
+              "  water_depth: 100\n  waves: {spectrum: regular, height: 2, period: 10, "
+              "heading: 0, normalisation: exact}\n");
+  e = error_of(text);
+  EXPECT_EQ(e.where().key_path, "environment.waves.normalisation");
+  EXPECT_CONTAINS(e.expected(), "(keys of regular waves)");
+  // The American spelling is not a key; the reader points to the British one.
+  e = error_of(edit("  water_depth: 100\n",
+                    "  water_depth: 100\n  waves: {spectrum: jonswap, hs: 5, tp: 10, "
+                    "heading: 0, normalization: dnv}\n"));
+  EXPECT_EQ(e.where().key_path, "environment.waves.normalization");
+  EXPECT_CONTAINS(e.expected(), "did you mean 'normalisation'?");
 }
 
 TEST(CaseReaderErrors, PeakOutsideTheFrequencyRange) {

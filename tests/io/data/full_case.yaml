@@ -13,6 +13,7 @@ environment:
     hs: 12.19
     tp: 14.0
     gamma: 2.5
+    normalisation: exact
     heading: 180
     omega_min: 0.2
     omega_max: 1.2
