@@ -355,7 +355,7 @@ void LineComponent::end_step(double /*t_s*/, const core::VecX& q, const core::Ve
     history_b_ = {};
     history_h_s_ = step_.h_s;
   }
-  q_f_ = (1.0 - step_.alpha_f) * q + step_.alpha_f * step_.q_n;
+  interpolate_end_rows(step_.alpha_f, step_.q_n, q);
   for (auto* h : {&history_a_, &history_b_}) {
     const bool a = h == &history_a_;
     const core::Vec3 e =
@@ -365,6 +365,22 @@ void LineComponent::end_step(double /*t_s*/, const core::VecX& q, const core::Ve
     h->count = std::min(h->count + 1, 2);
   }
   step_.valid = false;
+}
+
+template <typename F>
+void LineComponent::for_end_rows(F f) const {
+  for (const auto* e : {&end_a_, &end_b_}) {
+    const int row = offset_ + (e == &end_a_ ? 0 : 8 * elements());
+    for (int i = 0; i < 3; ++i) f(row + 2 * i);
+    if (e->body_offset)
+      for (int i = 0; i < 6; ++i) f(*e->body_offset + i);
+  }
+}
+
+void LineComponent::interpolate_end_rows(double alpha_f, const core::VecX& q_n,
+                                         const core::VecX& q) {
+  q_f_.resize(q.size());
+  for_end_rows([&](int i) { q_f_(i) = (1.0 - alpha_f) * q(i) + alpha_f * q_n(i); });
 }
 
 core::Vec3 LineComponent::end_offset(const LineEndTarget& e, const core::Vec3& r_ref, int node,
@@ -380,11 +396,12 @@ void LineComponent::predict(double t_n_s, double h_s, double alpha_f, double ram
   step_.h_s = h_s;
   step_.alpha_f = alpha_f;
   step_.ramp = ramp;
-  step_.q_n = q_n;
+  step_.q_n.resize(q_n.size());
+  for_end_rows([&](int i) { step_.q_n(i) = q_n(i); });
   step_.valid = true;
   if (h_s != history_h_s_) return;
   // The target at the residual time needs the bodies' predicted q_f (body ends).
-  q_f_ = (1.0 - alpha_f) * q + alpha_f * q_n;
+  interpolate_end_rows(alpha_f, q_n, q);
   auto place = [&](const LineEndTarget& e, const core::Vec3& r_ref, int node, const EndHistory& h) {
     if (h.count == 0) return;
     const core::Vec3 offset = h.count >= 2 ? core::Vec3(2.0 * h.last - h.before) : h.last;

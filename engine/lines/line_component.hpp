@@ -192,7 +192,7 @@ class LineComponent : public system::Component {
   };
   struct StepContext {
     double t_f_s = 0.0, h_s = 0.0, alpha_f = 0.0, ramp = 0.0;
-    core::VecX q_n;  ///< the state at the step's start
+    core::VecX q_n;  ///< the state at the step's start (the rows of for_end_rows)
     bool valid = false;
   };
   EndHistory history_a_, history_b_;
@@ -201,7 +201,14 @@ class LineComponent : public system::Component {
   /// Node `node`'s offset from its target at the residual time of step_, for states q_n, q.
   core::Vec3 end_offset(const LineEndTarget& e, const core::Vec3& r_ref, int node,
                         const core::VecX& q_f) const;
-  core::VecX q_f_;  ///< scratch: the state at the residual time (predict, end_step)
+  /// scratch: the state at the residual time (predict, end_step), only in the rows the end
+  /// targets read (for_end_rows); step_.q_n holds only those rows too
+  core::VecX q_f_;
+  /// f(row) for each system row an end's offset depends on: its node's x, y, z and, at a body
+  /// end, the body's 6 coordinates
+  template <typename F>
+  void for_end_rows(F f) const;
+  void interpolate_end_rows(double alpha_f, const core::VecX& q_n, const core::VecX& q);
   /// lambda (N) of local unknown k, and node n's (x, y, z) from local offset `first` (0: the
   /// position as stored, without the end offsets' r_ref; 1: the tangent) in the state q
   double lambda_at(const core::VecX& q, int k) const;

@@ -73,7 +73,9 @@ const GaussRule& rule() {
 }
 
 // d(c |v| v)/dv = c (|v| I + v v^T / |v|)
-Mat3 quadratic_drag_jacobian(double c, const Vec3& v) {
+// always inlined: called from the AVX2 clone of rod_element, which would otherwise call
+// this baseline copy once per Gauss point
+[[gnu::always_inline]] inline Mat3 quadratic_drag_jacobian(double c, const Vec3& v) {
   const double speed = v.norm();
   if (speed < kTinySpeed) return Mat3::Zero();
   return c * (speed * Mat3::Identity() + v * v.transpose() / speed);

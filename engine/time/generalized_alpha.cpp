@@ -98,13 +98,18 @@ void GeneralizedAlpha::form_tangent(double c_m, double c_c, double c_k) {
 int GeneralizedAlpha::step(Kinematics& s, double h) {
   using Clock = std::chrono::steady_clock;
   const double am = c_.alpha_m, af = c_.alpha_f, beta = c_.beta, gamma = c_.gamma;
-  const core::VecX q_n = s.q, v_n = s.v, a_n = s.a;
+  // the step's vectors are members, sized once: no allocation per step
+  q_n_ = s.q;
+  v_n_ = s.v;
+  a_n_ = s.a;
+  const core::VecX &q_n = q_n_, &v_n = v_n_, &a_n = a_n_;
   const double t_f = s.t_s + (1.0 - af) * h;
   const double ramp = loads::ramp_factor(t_f, options_.ramp_s);
   sys_.begin_step(s.t_s, h, af);
   // Predictor: the Taylor series to the third derivative, the jerk from the last step (a
   // better start saves Newton iterations; it does not change the converged step).
-  core::VecX q = q_n + h * v_n + 0.5 * h * h * a_n;
+  core::VecX& q = q_;
+  q = q_n + h * v_n + 0.5 * h * h * a_n;
   if (a_previous_.size() == q.size() && previous_h_ == h) q += (h * h / 6.0) * (a_n - a_previous_);
   // Unknowns without inertia (a line's lambda) have no meaningful rates: Newmark's
   // relations give them the step-to-step mode of the constraint (theory.md section 7), which
@@ -116,7 +121,8 @@ int GeneralizedAlpha::step(Kinematics& s, double h) {
     }
   }
   sys_.predict(s.t_s, h, af, ramp, q_n, q);
-  core::VecX v(q.size()), a(q.size()), q_f(q.size()), v_f(q.size()), a_m(q.size());
+  core::VecX &v = v_, &a = a_, &q_f = q_f_, &v_f = v_f_, &a_m = a_m_;
+  for (core::VecX* x : {&v, &a, &q_f, &v_f, &a_m}) x->resize(q.size());
   const double dv_dq = gamma / (beta * h), da_dq = 1.0 / (beta * h * h);
   double residual = 0.0, previous = std::numeric_limits<double>::infinity();
   // largest relative size of the last Newton increment: computed only when the residual has

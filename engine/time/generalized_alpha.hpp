@@ -94,7 +94,9 @@ class GeneralizedAlpha {
   core::VecX q_previous_;        ///< coordinates at the start of the last step (predictor)
   std::vector<bool> algebraic_;  ///< coordinates without inertia (initial_acceleration)
   double previous_h_ = 0.0;
-  core::VecX dq_;           ///< the last Newton increment of the step (empty: none yet)
+  core::VecX dq_;  ///< the last Newton increment of the step (empty: none yet)
+  // step(): the state at the step's start, the unknown and its rates, the alpha points
+  core::VecX q_n_, v_n_, a_n_, q_, v_, a_, q_f_, v_f_, a_m_;
   std::vector<int> block_;  ///< partition of each body coordinate (its body's index)
   long total_iterations_ = 0, total_factorisations_ = 0;
   double assembly_s_ = 0.0, solve_s_ = 0.0;
