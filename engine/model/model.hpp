@@ -271,7 +271,7 @@ inline constexpr double kLineRhoInfinity = 0.8;
 /// Default Newton tolerance (scaled residual) of a time-domain case with lines (1e-8
 /// without lines). A line's force rows are measured by its reference tension T_ref, so 1e-6
 /// leaves ~1 N unbalanced at a node of a line at 1 MN; on the OC3 benchmark it moves the
-/// fairlead tension amplitude by 2e-7 of itself against 1e-10, and a tighter tolerance only
+/// fairlead tension amplitude by 8e-7 of itself against 1e-10, and a tighter tolerance only
 /// makes the touchdown rows iterate (docs/validation.md, mooring lines).
 inline constexpr double kLineNewtonTolerance = 1e-6;
 

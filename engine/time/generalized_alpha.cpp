@@ -156,7 +156,11 @@ int GeneralizedAlpha::step(Kinematics& s, double h) {
                                  "the state is no longer finite (NaN or infinity)");
     }
     // Converged, or the increments have reached round-off and cannot improve the residual.
-    if (residual <= options_.tolerance || last_step() < kRoundOffStep) {
+    // The predictor itself is never accepted: an extrapolation that happens to land within
+    // the tolerance errs the same way step after step (on the OC3 benchmark it biased the
+    // tension amplitude by 5e-4 at 1e-6; one correction leaves 8e-7, at no extra cost since
+    // the next steps start closer).
+    if ((residual <= options_.tolerance && it > 0) || last_step() < kRoundOffStep) {
       a_previous_ = s.a;
       q_previous_ = s.q;
       previous_h_ = h;
