@@ -145,7 +145,30 @@ __attribute__((target_clones("arch=x86-64-v3", "default"))) ElementVector rod_el
     for (int g = 0; g < G; ++g) sum += gv[g] * sh.pt[m][g];
     r(lam_rows[m]) = sum;
   }
-  if (seabed.enabled) add_seabed(sh.length_m, rod, seabed, state, dynamics, nullptr, &r);
+  if (!seabed.enabled) return r;
+  const ContactIntervals parts = contact_intervals(sh.length_m, state.u, seabed.depth_m);
+  if (parts.empty()) return r;  // clear of the floor: most of a line
+  const bool whole = parts.size() == 1 && parts.front().first == 0.0 && parts.front().second == 1.0;
+  if (!whole || (dynamics && seabed.friction > 0.0)) {
+    add_seabed(sh.length_m, rod, seabed, state, dynamics, nullptr, &r);  // a touchdown
+    return r;
+  }
+  // Lying on the floor over its whole length: the floor's Gauss points are the element's
+  // own, so add_seabed's terms come from the shapes at hand (the same sums).
+  const double kd = seabed.stiffness_pa_per_m * d, cd = seabed.damping_pa_s_per_m * d;
+  PerGauss z, z_t, f;
+  at_gauss(sh.at, x[2], z);
+  at_gauss(sh.at, xd[2], z_t);
+  for (int g = 0; g < G; ++g) {
+    const double delta = -seabed.depth_m - z[g];
+    f[g] = sh.wl[g] * (-kd * delta + (dynamics ? cd * z_t[g] : 0.0));
+  }
+  const int z_rows[4] = {4, 5, 12, 13};
+  for (int l = 0; l < 4; ++l) {
+    double sum = 0.0;
+    for (int g = 0; g < G; ++g) sum += f[g] * sh.at[l][g];
+    r(z_rows[l]) += sum;
+  }
   return r;
 }
 

@@ -27,16 +27,26 @@ AlphaCoefficients AlphaCoefficients::from_rho_infinity(double rho) {
 double scaled_residual(const system::Assembly& a, const std::vector<bool>& fixed, int* worst) {
   // A floor keeps rows where nothing acts (all forces zero) from dividing by zero.
   const double floor = 1e-12 * a.scale.maxCoeff() + 1e-300;
+  const double* r = a.residual.data();
+  const double* sc = a.scale.data();
+  // compared without a division (|r_i| > m (s_i + floor)); divided only where the largest
+  // grows. A NaN in either fails the comparison and is returned as it is.
   double largest = 0.0;
+  int at = 0;
   for (int i = 0; i < a.size(); ++i) {
     if (fixed[static_cast<std::size_t>(i)]) continue;
-    const double r = std::abs(a.residual(i)) / (a.scale(i) + floor);
-    if (!(r <= largest)) {  // also catches NaN
-      largest = r;
-      if (worst) *worst = i;
-      if (std::isnan(r)) return r;
+    const double ri = std::abs(r[i]);
+    if (!(ri <= largest * (sc[i] + floor))) {
+      const double ratio = ri / (sc[i] + floor);
+      if (std::isnan(ratio)) {
+        if (worst) *worst = i;
+        return ratio;
+      }
+      largest = ratio;
+      at = i;
     }
   }
+  if (worst) *worst = at;
   return largest;
 }
 

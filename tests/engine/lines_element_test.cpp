@@ -313,3 +313,49 @@ TEST(LinesElement, RejectsNegativeFriction) {
 }
 
 }  // namespace
+
+namespace {
+
+// An element lying on the floor over its whole length: the residual kernel takes the floor's
+// terms from its own Gauss points (rod_residual.cpp); they equal rod_element's sub-interval
+// integration, with and without dynamics.
+TEST(LinesElementResidual, WholeElementOnTheFloorMatchesTheFullElement) {
+  const double L = 45.1;
+  const auto rod = chain();
+  const auto sb = floor_at(320.0);
+  ln::ElementState s;
+  // node 1 at 4 cm, node 2 at 6 cm into the floor, slopes that keep the cubic below it
+  s.u(ln::position_index(0, 0)) = -400.0;
+  s.u(ln::position_index(0, 2)) = -400.0 + 1.001 * L;
+  s.u(ln::position_index(0, 1)) = 1.001;
+  s.u(ln::position_index(0, 3)) = 1.001;
+  s.u(ln::position_index(2, 0)) = -320.04;
+  s.u(ln::position_index(2, 2)) = -320.06;
+  s.u(ln::position_index(2, 1)) = -0.0002;
+  s.u(ln::position_index(2, 3)) = -0.0006;
+  for (const int m : {0, 1, 2}) s.u(ln::lambda_index(m)) = 2.0e5 + 1.0e3 * m;
+  for (int k = 0; k < ln::kElementDofs; ++k) {
+    s.u_dot(k) = 0.01 * std::sin(1.3 * k);
+    s.u_ddot(k) = 0.002 * std::cos(0.7 * k);
+  }
+  const auto parts = ln::contact_intervals(L, s.u, sb.depth_m);
+  ASSERT_EQ(parts.size(), 1);
+  ASSERT_EQ(parts.front().first, 0.0);
+  ASSERT_EQ(parts.front().second, 1.0);
+  const ln::ElementShapes shapes(L);
+  for (const bool dynamics : {true, false}) {
+    const ElementVector fast = ln::rod_element_residual(shapes, rod, sb, s, nullptr, dynamics);
+    const auto full = ln::rod_element(L, rod, sb, s, nullptr, dynamics);
+    const ElementVector ref =
+        full.residual_static + (dynamics ? full.residual_dynamic : ElementVector::Zero());
+    // the floor carries this element: its z rows hold the foundation's force
+    EXPECT_GT(std::abs(ref(ln::position_index(2, 0))), 1.0);
+    const double size = 1e-12 * (full.residual_static.cwiseAbs().maxCoeff() +
+                                 full.residual_dynamic.cwiseAbs().maxCoeff());
+    for (int k = 0; k < ln::kElementDofs; ++k) {
+      EXPECT_NEAR(fast(k), ref(k), size + 1e-12 * std::abs(ref(k))) << "row " << k;
+    }
+  }
+}
+
+}  // namespace
