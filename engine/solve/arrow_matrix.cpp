@@ -40,6 +40,20 @@ void ArrowMatrix::add_scaled(double c, const ArrowMatrix& other) {
   }
 }
 
+void ArrowMatrix::set_combination(double a, const ArrowMatrix& x, double b, const ArrowMatrix& y,
+                                  double c, const ArrowMatrix& z) {
+  assert(x.blocks.size() == blocks.size() && y.blocks.size() == blocks.size() &&
+         z.blocks.size() == blocks.size());
+  body = a * x.body + b * y.body + c * z.body;
+  for (std::size_t k = 0; k < blocks.size(); ++k) {
+    ArrowBlock& o = blocks[k];
+    const ArrowBlock &bx = x.blocks[k], &by = y.blocks[k], &bz = z.blocks[k];
+    o.band.set_combination(a, bx.band, b, by.band, c, bz.band);
+    o.lower_coupling = a * bx.lower_coupling + b * by.lower_coupling + c * bz.lower_coupling;
+    o.upper_coupling = a * bx.upper_coupling + b * by.upper_coupling + c * bz.upper_coupling;
+  }
+}
+
 core::VecX ArrowMatrix::multiply(const core::VecX& x) const {
   assert(x.size() == size_);
   const int nb = body_size();

@@ -43,6 +43,10 @@ class ArrowMatrix {
   void set_zero();
   /// this += c * other (same shape).
   void add_scaled(double c, const ArrowMatrix& other);
+  /// this = a x + b y + c z (the same shape), in one pass over the storage: the Newton matrix
+  /// from M, C and K.
+  void set_combination(double a, const ArrowMatrix& x, double b, const ArrowMatrix& y, double c,
+                       const ArrowMatrix& z);
   /// A x.
   core::VecX multiply(const core::VecX& x) const;
   /// The whole matrix, dense (tests, and the dense fallback for small systems).

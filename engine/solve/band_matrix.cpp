@@ -26,6 +26,16 @@ void BandMatrix::add_scaled(double c, const BandMatrix& other) {
   for (std::size_t k = 0; k < m; ++k) d[k] += c * o[k];
 }
 
+void BandMatrix::set_combination(double a, const BandMatrix& x, double b, const BandMatrix& y,
+                                 double c, const BandMatrix& z) {
+  assert(x.data_.size() == data_.size() && y.data_.size() == data_.size() &&
+         z.data_.size() == data_.size());
+  const std::size_t m = data_.size();
+  const double *px = x.data_.data(), *py = y.data_.data(), *pz = z.data_.data();
+  double* d = data_.data();
+  for (std::size_t k = 0; k < m; ++k) d[k] = a * px[k] + b * py[k] + c * pz[k];
+}
+
 void BandMatrix::multiply_add(const double* x, double* y) const {
   const int ld = leading();
   const int kv = kl_ + ku_;

@@ -37,6 +37,9 @@ class BandMatrix {
   }
   /// this += c * other (same n, kl, ku).
   void add_scaled(double c, const BandMatrix& other);
+  /// this = a * x + b * y + c * z (all of this one's shape), in one pass.
+  void set_combination(double a, const BandMatrix& x, double b, const BandMatrix& y, double c,
+                       const BandMatrix& z);
   /// y += A x.
   void multiply_add(const double* x, double* y) const;
   core::MatX to_dense() const;

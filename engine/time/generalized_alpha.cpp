@@ -85,10 +85,7 @@ core::VecX GeneralizedAlpha::initial_acceleration(const core::VecX& q, const cor
 }
 
 void GeneralizedAlpha::form_tangent(double c_m, double c_c, double c_k) {
-  tangent_.set_zero();
-  tangent_.add_scaled(c_m, assembly_.M);
-  tangent_.add_scaled(c_c, assembly_.C);
-  tangent_.add_scaled(c_k, assembly_.K);
+  tangent_.set_combination(c_m, assembly_.M, c_c, assembly_.C, c_k, assembly_.K);
   if (!options_.partitioned) return;
   // `iteration`: each body alone, the lines alone; the coupling forces stay in the residual
   const int nb = tangent_.body_size();

@@ -104,6 +104,10 @@ TEST(SolveArrowBand, StorageAndProductsMatchDense) {
   const MatX c_dense = c.to_dense();
   c.add_scaled(-2.5, a);
   EXPECT_LT((c.to_dense() - (c_dense - 2.5 * dense)).norm(), 1e-14);
+  // the Newton matrix's one-pass combination of three bands, over whatever c held before
+  const BandMatrix b = random_band(23, 3, 5, rng), d = random_band(23, 3, 5, rng);
+  c.set_combination(0.5, a, -3.0, b, 2.0, d);
+  EXPECT_LT((c.to_dense() - (0.5 * dense - 3.0 * b.to_dense() + 2.0 * d.to_dense())).norm(), 1e-13);
   c.set_zero();
   EXPECT_EQ(c.to_dense().norm(), 0.0);
 }
