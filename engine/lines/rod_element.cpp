@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "engine/core/clones.hpp"
 #include "engine/lines/rod_residual.hpp"
 
 namespace floatsweep::engine::lines {
@@ -279,9 +280,10 @@ void add_seabed(double length_m, const RodProperties& rod, const SeabedContact& 
 }
 
 // AVX2 and baseline clones, as rod_element_residual (rod_residual.cpp).
-__attribute__((target_clones("arch=x86-64-v3", "default"))) ElementOutput rod_element(
-    double length_m, const RodProperties& rod, const SeabedContact& seabed,
-    const ElementState& state, const FluidAtGauss* fluid, bool dynamics) {
+FLOATSWEEP_VECTOR_CLONES ElementOutput rod_element(double length_m, const RodProperties& rod,
+                                                   const SeabedContact& seabed,
+                                                   const ElementState& state,
+                                                   const FluidAtGauss* fluid, bool dynamics) {
   if (!(seabed.friction >= 0.0))
     throw std::invalid_argument("rod element: sea-floor friction must be >= 0");
   const double L = length_m, ea = rod.ea_n, d = rod.diameter_m, rho_w = rod.water_density_kg_m3;

@@ -4,6 +4,8 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "engine/core/clones.hpp"
+
 namespace floatsweep::engine::lines {
 namespace {
 // as rod_element.cpp: divisors of a collapsed element and of a zero relative speed
@@ -47,9 +49,9 @@ inline void at_gauss(const std::array<PerGauss, N>& shape, const double* c, PerG
 
 // Compiled twice (AVX2 with FMA, and the baseline), chosen when the program loads: the
 // Gauss-point loops run 4 wide where the processor can.
-__attribute__((target_clones("arch=x86-64-v3", "default"))) ElementVector rod_element_residual(
-    const ElementShapes& sh, const RodProperties& rod, const SeabedContact& seabed,
-    const ElementState& state, const FluidAtGauss* fluid, bool dynamics) {
+FLOATSWEEP_VECTOR_CLONES ElementVector
+rod_element_residual(const ElementShapes& sh, const RodProperties& rod, const SeabedContact& seabed,
+                     const ElementState& state, const FluidAtGauss* fluid, bool dynamics) {
   if (!(seabed.friction >= 0.0))
     throw std::invalid_argument("rod element: sea-floor friction must be >= 0");
   const double ea = rod.ea_n, ei = rod.ei_n_m2, d = rod.diameter_m, rho_w = rod.water_density_kg_m3;

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <utility>
 
+#include "engine/core/clones.hpp"
+
 namespace floatsweep::engine::solve {
 
 namespace {
@@ -17,8 +19,10 @@ inline void subtract_scaled(double* __restrict y, const double* __restrict x, do
 }  // namespace
 
 // Compiled for AVX2 and the baseline, chosen when the program loads (rod_residual.cpp).
-__attribute__((target_clones("arch=x86-64-v3", "default"))) std::optional<int> banded_lu_factor(
-    BandMatrix& a, std::vector<int>& pivots, std::vector<double>& work, double tolerance) {
+FLOATSWEEP_VECTOR_CLONES std::optional<int> banded_lu_factor(BandMatrix& a,
+                                                             std::vector<int>& pivots,
+                                                             std::vector<double>& work,
+                                                             double tolerance) {
   const int n = a.size();
   const int kl = a.lower();
   const int ku = a.upper();
@@ -98,9 +102,8 @@ void band_solve_aids(const BandMatrix& lu, const std::vector<int>& pivots, BandS
 }
 
 // AVX2 and baseline clones, as banded_lu_factor.
-__attribute__((target_clones("arch=x86-64-v3", "default"))) void banded_lu_solve(
-    const BandMatrix& lu, const std::vector<int>& pivots, double* b, int first,
-    const BandSolveAids* aids) {
+FLOATSWEEP_VECTOR_CLONES void banded_lu_solve(const BandMatrix& lu, const std::vector<int>& pivots,
+                                              double* b, int first, const BandSolveAids* aids) {
   const int n = lu.size();
   const int kl = lu.lower();
   const int kv_storage = kl + lu.upper();
