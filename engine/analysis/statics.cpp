@@ -91,8 +91,7 @@ StaticResult solve_statics(const system::System& sys, const core::VecX& q_start,
     // A full Newton increment at the round-off of the coordinates cannot improve the residual
     // further: the equilibrium is found as well as double precision allows (stiff lines on
     // bodies reach ~1e-9 this way, above the 1e-10 tolerance).
-    const double relative =
-        (dq.cwiseAbs().array() / (sys.magnitudes().array() + q.cwiseAbs().array())).maxCoeff();
+    const double relative = time::relative_increment(dq, sys.magnitudes(), q);
     if (relative < kRoundOffStep && e.residual < kRoundOffResidual) {
       out.q = q;
       out.iterations = it;

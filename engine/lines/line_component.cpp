@@ -356,14 +356,13 @@ void LineComponent::end_step(double /*t_s*/, const core::VecX& q, const core::Ve
     history_h_s_ = step_.h_s;
   }
   interpolate_end_rows(step_.alpha_f, step_.q_n, q);
-  for (auto* h : {&history_a_, &history_b_}) {
-    const bool a = h == &history_a_;
-    const core::Vec3 e =
-        a ? end_offset(end_a_, ref_a_, 0, q_f_) : end_offset(end_b_, ref_b_, elements(), q_f_);
-    h->before = h->last;
-    h->last = e;
-    h->count = std::min(h->count + 1, 2);
-  }
+  auto push = [](EndHistory& h, const core::Vec3& offset) {
+    h.before = h.last;
+    h.last = offset;
+    h.count = std::min(h.count + 1, 2);
+  };
+  push(history_a_, end_offset(end_a_, ref_a_, 0, q_f_));
+  push(history_b_, end_offset(end_b_, ref_b_, elements(), q_f_));
   step_.valid = false;
 }
 

@@ -50,6 +50,13 @@ double scaled_residual(const system::Assembly& a, const std::vector<bool>& fixed
   return largest;
 }
 
+double relative_increment(const core::VecX& dq, const core::VecX& magnitude, const core::VecX& q,
+                          const core::VecX& moved) {
+  if (moved.size() == 0)
+    return (dq.cwiseAbs().array() / (magnitude + q.cwiseAbs()).array()).maxCoeff();
+  return (dq.cwiseAbs().array() / (magnitude + q.cwiseAbs() + moved.cwiseAbs()).array()).maxCoeff();
+}
+
 GeneralizedAlpha::GeneralizedAlpha(system::System& sys, StepperOptions options)
     : sys_(sys),
       options_(options),
@@ -134,13 +141,10 @@ int GeneralizedAlpha::step(Kinematics& s, double h) {
   double residual = 0.0, previous = std::numeric_limits<double>::infinity();
   // largest relative size of the last Newton increment: computed only when the residual has
   // not converged (most steps never need it)
+  bool incremented = false;  // dq_ holds this step's last increment
   auto last_step = [&]() {
-    if (dq_.size() != q.size()) return 1.0;
-    return (dq_.cwiseAbs().array() /
-            (sys_.magnitudes().array() + q.cwiseAbs().array() + (q - q_n).cwiseAbs().array()))
-        .maxCoeff();
+    return incremented ? relative_increment(dq_, sys_.magnitudes(), q, q - q_n) : 1.0;
   };
-  dq_.resize(0);
   int worst = 0;
   // a factorisation of an earlier step is kept while it converges fast (reuse_tangent)
   bool fresh = !(options_.reuse_tangent && solver_.factored() && factored_h_ == h);
@@ -195,6 +199,7 @@ int GeneralizedAlpha::step(Kinematics& s, double h) {
       ++total_factorisations_;
     }
     dq_ = solver_.solve(assembly_.residual);
+    incremented = true;
     solve_s_ += std::chrono::duration<double>(Clock::now() - t0).count();
     q -= dq_;
     previous = residual;

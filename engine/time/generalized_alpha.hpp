@@ -31,6 +31,12 @@ struct AlphaCoefficients {
 /// sums the magnitudes of the forces that met in row i.
 double scaled_residual(const system::Assembly& a, const std::vector<bool>& fixed, int* worst);
 
+/// Size of a Newton increment dq against the coordinates: max_i |dq_i| / (magnitude_i +
+/// |q_i| + |moved_i|), magnitude the system's (System::magnitudes()), moved an extra size
+/// per coordinate (empty: none). Below ~1e-14 the increment is round-off.
+double relative_increment(const core::VecX& dq, const core::VecX& magnitude, const core::VecX& q,
+                          const core::VecX& moved = core::VecX());
+
 struct StepperOptions {
   double rho_infinity = 1.0;
   double tolerance = 1e-8;
