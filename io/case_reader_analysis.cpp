@@ -101,11 +101,12 @@ model::Analysis read_analysis(const YamlNode& a, const model::Case& c) {
   if (!c.lines.empty() && an.type != model::AnalysisType::statics)
     an.newton_tolerance = model::kLineNewtonTolerance;
   if (auto n = a.find("newton")) {
-    n->expect_map("a mapping {tolerance, max_iterations, reuse_tangent, solver}");
-    n->check_keys({"tolerance", "max_iterations", "reuse_tangent", "solver"});
+    n->expect_map("a mapping {tolerance, max_iterations, reuse_tangent, refresh, solver}");
+    n->check_keys({"tolerance", "max_iterations", "reuse_tangent", "refresh", "solver"});
     an.newton_tolerance = n->positive_or("tolerance", an.newton_tolerance, "relative residual");
     an.newton_max_iterations = static_cast<int>(n->integer_or("max_iterations", 25, 1));
     an.newton_reuse_tangent = n->bool_or("reuse_tangent", true);
+    an.newton_refresh_per_line = n->enum_or("refresh", {"per_line", "whole"}, 0) == 0;
     an.newton_solver =
         static_cast<model::NewtonSolver>(n->enum_or("solver", {"arrow", "sparse_lu"}, 0));
   }

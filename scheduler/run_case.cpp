@@ -89,6 +89,7 @@ RunOutcome run_case(const model::Case& c, const RunOptions& options) {
     out.timing.steps = td.steps;
     out.timing.newton_iterations = td.newton_iterations;
     out.timing.factorisations = td.factorisations;
+    out.timing.line_factorisations = td.line_factorisations;
     out.timing.assembly_s = td.assembly_s;
     out.timing.solve_s = td.solve_s;
     dt_out =

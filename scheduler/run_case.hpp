@@ -24,9 +24,10 @@ struct RunTiming {
   double post_s = 0.0;
   long steps = 0;
   long newton_iterations = 0;
-  long factorisations = 0;  ///< of the Newton matrix
-  double assembly_s = 0.0;  ///< part of integration_s spent assembling
-  double solve_s = 0.0;     ///< part of integration_s spent in the linear solver
+  long factorisations = 0;       ///< of the Newton matrix, whole or of some lines' blocks
+  long line_factorisations = 0;  ///< line blocks factorised
+  double assembly_s = 0.0;       ///< part of integration_s spent assembling
+  double solve_s = 0.0;          ///< part of integration_s spent in the linear solver
 };
 
 struct RunOutcome {

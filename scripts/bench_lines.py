@@ -61,8 +61,9 @@ def run(fs, case, out):
 def report(label, p, tensions):
     steps = p["steps"]
     print("  %-28s wall %6.2f s  RTF %6.0f x  Newton %.2f it/step  factorised %.3f /step"
+          " (%.3f line blocks /step)"
           % (label, p["wall_s"], p["simulated_s"] / p["wall_s"], p["newton_iterations"] / steps,
-             p["factorisations"] / steps))
+             p["factorisations"] / steps, p["line_factorisations"] / steps))
     print("  %-28s assembly %4.0f %%  solve %4.0f %%  other %4.0f %% of the integration"
           % ("", 100 * p["assembly_s"] / p["integration_s"], 100 * p["solve_s"] / p["integration_s"],
              100 * (1 - (p["assembly_s"] + p["solve_s"]) / p["integration_s"])))
@@ -135,13 +136,20 @@ def main():
         # arrow solver
         short = {k: run(fs, variant(base, 20, keys, tmp, 600), os.path.join(tmp, k + ".h5"))[0]
                  for k, keys in (("default", None), ("full", "reuse_tangent: false"),
-                                 ("umfpack", "solver: sparse_lu"))}
+                                 ("whole", "refresh: whole"), ("umfpack", "solver: sparse_lu"))}
         wall = {k: v["integration_s"] for k, v in short.items()}
         print("  10 simulated minutes: factorisation reuse saves %.1f x against full Newton"
               " (%.2f vs %.2f factorisations/step); the arrow solver %.1f x against UMFPACK"
               % (wall["full"] / wall["default"], short["full"]["factorisations"] / short["full"]["steps"],
                  short["default"]["factorisations"] / short["default"]["steps"],
                  wall["umfpack"] / wall["default"]))
+        print("  10 simulated minutes: refreshing only the slow lines saves %.2f x against refreshing"
+              " all (%.3f vs %.3f line blocks factorised/step, %.2f vs %.2f it/step)"
+              % (wall["whole"] / wall["default"],
+                 short["default"]["line_factorisations"] / short["default"]["steps"],
+                 short["whole"]["line_factorisations"] / short["whole"]["steps"],
+                 short["default"]["newton_iterations"] / short["default"]["steps"],
+                 short["whole"]["newton_iterations"] / short["whole"]["steps"]))
         finest = results[80][1]
         print("  elements  wall s   RTF    it/step  cost/20-el  amplitude error vs 80 (line1, 2, 3)")
         for n in (5, 10, 20, 40, 80):

@@ -22,6 +22,7 @@ TimeDomainResult run_time_domain(system::System& sys, const model::Analysis& ana
   opts.max_iterations = analysis.newton_max_iterations;
   opts.ramp_s = analysis.ramp_s;
   opts.reuse_tangent = analysis.newton_reuse_tangent;
+  opts.refresh_per_line = analysis.newton_refresh_per_line;
   // the line blocks of the solve share the run's OpenMP threads (campaign --threads, or
   // OMP_NUM_THREADS); the result does not depend on their number
   opts.threads = omp_get_max_threads();
@@ -55,6 +56,7 @@ TimeDomainResult run_time_domain(system::System& sys, const model::Analysis& ana
   }
   out.newton_iterations = stepper.total_iterations();
   out.factorisations = stepper.total_factorisations();
+  out.line_factorisations = stepper.total_block_factorisations();
   out.assembly_s = stepper.assembly_seconds();
   out.solve_s = stepper.solve_seconds();
   if (progress) progress(s.t_s, analysis.duration_s);

@@ -19,9 +19,10 @@ struct TimeDomainResult {
   std::optional<core::NumericalError> failure;  ///< set when the run stopped early
   long steps = 0;
   long newton_iterations = 0;
-  long factorisations = 0;  ///< of the Newton matrix (fewer than iterations with reuse)
-  double assembly_s = 0.0;  ///< wall time in residual and tangent assembly, s
-  double solve_s = 0.0;     ///< wall time in the linear solver, s
+  long factorisations = 0;       ///< of the Newton matrix (fewer than iterations with reuse)
+  long line_factorisations = 0;  ///< line blocks factorised (a whole matrix counts them all)
+  double assembly_s = 0.0;       ///< wall time in residual and tangent assembly, s
+  double solve_s = 0.0;          ///< wall time in the linear solver, s
 };
 
 /// Integrates from q_start (at rest) to analysis.duration_s, recording every output_interval.

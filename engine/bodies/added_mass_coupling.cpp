@@ -37,7 +37,7 @@ void AddedMassCoupling::assemble(const system::State& s, system::Assembly& out) 
   const Vec12 f = forces(q, v, a);
   out.add_residual(offset_a_, f.head<6>());
   out.add_residual(offset_b_, f.tail<6>());
-  if (!out.with_tangent()) return;
+  if (!out.body_tangent()) return;
   const int offs[2] = {offset_a_, offset_b_};
   const core::Mat6 ja = body_velocity_map(q.head<6>(), v.head<6>()).J;
   const core::Mat6 jb = body_velocity_map(q.tail<6>(), v.tail<6>()).J;

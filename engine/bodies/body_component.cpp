@@ -51,7 +51,7 @@ void BodyComponent::add_inertia(const system::State& s, system::Assembly& out) c
                    a = segment6(s.a, offset_);
   const core::Vec6 f = inertial_force(mass_body_, q, v, a);
   out.add_residual(offset_, f);
-  if (!out.with_tangent()) return;
+  if (!out.body_tangent()) return;
   const core::Mat6 j = body_velocity_map(q, v).J;
   out.M.body.block<6, 6>(offset_, offset_) += j.transpose() * mass_body_ * j;
   // Velocity terms (gyroscopic, Jdot qdot) and angle dependence: forward differences, only
@@ -84,7 +84,7 @@ void BodyComponent::add_damping(const system::State& s, system::Assembly& out) c
     df_dnu += quadratic_damping_ * (2.0 * abs_nu).asDiagonal();
   }
   out.add_residual(offset_, j.transpose() * f_body);
-  if (out.with_tangent()) out.C.body.block<6, 6>(offset_, offset_) += j.transpose() * df_dnu * j;
+  if (out.body_tangent()) out.C.body.block<6, 6>(offset_, offset_) += j.transpose() * df_dnu * j;
 }
 
 void BodyComponent::add_restoring(const system::State& s, system::Assembly& out) const {
@@ -100,7 +100,7 @@ void BodyComponent::add_restoring(const system::State& s, system::Assembly& out)
   core::Vec6 buoyancy = core::Vec6::Zero();
   buoyancy(2) = -buoyancy_n_;
   out.add_residual(offset_, buoyancy);
-  if (out.with_tangent()) {
+  if (out.body_tangent()) {
     out.K.body.block<6, 6>(offset_, offset_) += restoring_ - point_hessian(pose, cog_m_, weight);
   }
 }

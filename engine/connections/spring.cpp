@@ -66,7 +66,7 @@ void Spring::assemble(const system::State& s, system::Assembly& out) const {
   // Residual = -generalised applied force: end a gets -G_a^T F, end b gets +G_b^T F.
   if (a_.offset) out.add_residual(*a_.offset, -ka.g.transpose() * f);
   if (b_.offset) out.add_residual(*b_.offset, kb.g.transpose() * f);
-  if (!out.with_tangent()) return;
+  if (!out.body_tangent()) return;
 
   const SpringEnd* ends[2] = {&a_, &b_};
   const EndKinematics* kin[2] = {&ka, &kb};

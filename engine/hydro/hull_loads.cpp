@@ -109,7 +109,7 @@ void HullLoadComponent::assemble(const system::State& s, system::Assembly& out) 
   const core::Vec6 v = s.statics ? core::Vec6::Zero() : core::Vec6(s.v.segment<6>(offset_));
   const core::Vec6 f = generalised_load(q, v, s.t_s, s.ramp, s.statics);
   out.add_residual(offset_, -f);
-  if (!out.with_tangent()) return;
+  if (!out.body_tangent()) return;
   // The load depends on the velocities (relative flow), on the angles (relative heading) and,
   // on Morison strips, on heave (their depth and submergence); not on x and y (the current is
   // horizontally uniform).

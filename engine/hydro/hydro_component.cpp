@@ -129,7 +129,7 @@ void HydroSetComponent::assemble(const system::State& s, system::Assembly& out) 
     out.add_residual(links_[i].offset,
                      j[i].transpose() * f.segment<6>(static_cast<Eigen::Index>(6 * i)));
   }
-  if (!out.with_tangent() || s.statics) return;
+  if (!out.body_tangent() || s.statics) return;
   for (std::size_t a = 0; a < nb; ++a) {
     for (std::size_t b = 0; b < nb; ++b) {
       const Eigen::Index ra = static_cast<Eigen::Index>(6 * a),

@@ -155,15 +155,19 @@ void LineComponent::assemble_end(const LineEndTarget& e, const core::Vec3& r_ref
     out.scale(row + 2 * i) += std::abs(f(i));
   }
   if (t.on_body) out.add_residual(*e.body_offset, -t.g.transpose() * f);
-  if (!out.with_tangent()) return;
-  solve::ArrowBlock& blk = out.K.blocks[static_cast<std::size_t>(block_index(out))];
-  for (int i = 0; i < 3; ++i) blk.band(local + 2 * i, local + 2 * i) += k;
-  if (!t.on_body) return;
-  const int b = *e.body_offset;
-  for (int i = 0; i < 3; ++i) {
-    blk.lower_coupling.block<1, 6>(local + 2 * i, b) -= k * t.g.row(i);
-    blk.upper_coupling.block<6, 1>(b, local + 2 * i) -= k * t.g.row(i).transpose();
+  const auto k_blk = static_cast<std::size_t>(block_index(out));
+  if (out.block_tangent(k_blk)) {
+    solve::ArrowBlock& blk = out.K.blocks[k_blk];
+    for (int i = 0; i < 3; ++i) blk.band(local + 2 * i, local + 2 * i) += k;
+    if (t.on_body) {
+      for (int i = 0; i < 3; ++i) {
+        blk.lower_coupling.block<1, 6>(local + 2 * i, *e.body_offset) -= k * t.g.row(i);
+        blk.upper_coupling.block<6, 1>(*e.body_offset, local + 2 * i) -= k * t.g.row(i).transpose();
+      }
+    }
   }
+  if (!t.on_body || !out.body_tangent()) return;
+  const int b = *e.body_offset;
   const bodies::Pose pose = bodies::make_pose(s.q.segment<6>(b));
   out.K.body.block<6, 6>(b, b) +=
       k * t.g.transpose() * t.g - bodies::point_hessian(pose, e.point_m, f);
@@ -197,7 +201,8 @@ void LineComponent::element_state(const system::State& s, int e, ElementState& s
 }
 
 void LineComponent::assemble(const system::State& s, system::Assembly& out) const {
-  const std::size_t blk = out.with_tangent() ? static_cast<std::size_t>(block_index(out)) : 0;
+  const auto blk = static_cast<std::size_t>(block_index(out));
+  const bool tangent = out.block_tangent(blk);
   // In statics the current drags the line at rest: the element's dynamic terms with zero
   // rates are exactly that drag (and its tangent through the line's direction).
   const bool static_current = s.statics && !current_.empty();
@@ -216,7 +221,7 @@ void LineComponent::assemble(const system::State& s, system::Assembly& out) cons
       fluid = &still;
     }
     const int local = 8 * e;
-    if (!out.with_tangent()) {
+    if (!tangent) {
       ElementVector r =
           rod_element_residual(shapes_[seg], segments_[seg].rod, seabed_, st, fluid, dynamic_terms);
       out.add_residual(offset_ + local, r.cwiseProduct(element_factor_));
@@ -258,7 +263,7 @@ void LineComponent::assemble(const system::State& s, system::Assembly& out) cons
     out.add_residual(row, Eigen::Vector<double, 1>(f.x()));
     out.add_residual(row + 2, Eigen::Vector<double, 1>(f.y()));
     out.add_residual(row + 4, Eigen::Vector<double, 1>(f.z()));
-    if (!out.with_tangent() || s.statics) continue;
+    if (!tangent || s.statics) continue;
     solve::BandMatrix& m = out.M.blocks[blk].band;
     for (int i = 0; i < 3; ++i) m(8 * p.node + 2 * i, 8 * p.node + 2 * i) += p.mass_kg;
   }
@@ -294,19 +299,23 @@ void LineComponent::assemble_end_rotation(const LineEndTarget& e, int node, cons
     out.scale(row + 2 * i) += std::abs(g(i));
   }
   if (pose) out.add_residual(*e.body_offset, -jd.transpose() * f);
-  if (!out.with_tangent()) return;
-  const core::Mat3 k_tt =
-      (kr / (len * len)) * (tau.dot(d) * p + tau * (p * d).transpose() + (p * d) * tau.transpose());
-  solve::ArrowBlock& blk = out.K.blocks[static_cast<std::size_t>(block_index(out))];
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) blk.band(local + 2 * i, local + 2 * j) += k_tt(i, j);
-  if (!pose) return;
-  const int b = *e.body_offset;
-  const core::Mat36 k_tb = -(kr / len) * p * jd;  // d g / d q_body
-  for (int i = 0; i < 3; ++i) {
-    blk.lower_coupling.block<1, 6>(local + 2 * i, b) += k_tb.row(i);
-    blk.upper_coupling.block<6, 1>(b, local + 2 * i) += k_tb.row(i).transpose();
+  const auto k_blk = static_cast<std::size_t>(block_index(out));
+  if (out.block_tangent(k_blk)) {
+    const core::Mat3 k_tt = (kr / (len * len)) * (tau.dot(d) * p + tau * (p * d).transpose() +
+                                                  (p * d) * tau.transpose());
+    solve::ArrowBlock& blk = out.K.blocks[k_blk];
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) blk.band(local + 2 * i, local + 2 * j) += k_tt(i, j);
+    if (pose) {
+      const core::Mat36 k_tb = -(kr / len) * p * jd;  // d g / d q_body
+      for (int i = 0; i < 3; ++i) {
+        blk.lower_coupling.block<1, 6>(local + 2 * i, *e.body_offset) += k_tb.row(i);
+        blk.upper_coupling.block<6, 1>(*e.body_offset, local + 2 * i) += k_tb.row(i).transpose();
+      }
+    }
   }
+  if (!pose || !out.body_tangent()) return;
+  const int b = *e.body_offset;
   out.K.body.block<6, 6>(b, b) +=
       kr * jd.transpose() * jd - bodies::point_hessian(*pose, e.direction, f);
 }

@@ -291,7 +291,8 @@ struct Analysis {
   double rho_infinity = 1.0;       ///< generalised-alpha spectral radius; 1 = trapezoidal
   double newton_tolerance = 1e-8;  ///< relative residual (kLineNewtonTolerance with lines)
   int newton_max_iterations = 25;
-  bool newton_reuse_tangent = true;  ///< modified Newton (time/generalized_alpha.hpp)
+  bool newton_reuse_tangent = true;     ///< modified Newton (time/generalized_alpha.hpp)
+  bool newton_refresh_per_line = true;  ///< refresh only the slow lines' tangents (ditto)
   NewtonSolver newton_solver = NewtonSolver::arrow;
   core::SourceLocation where;
 };

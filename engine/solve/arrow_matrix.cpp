@@ -40,17 +40,39 @@ void ArrowMatrix::add_scaled(double c, const ArrowMatrix& other) {
   }
 }
 
+void ArrowMatrix::set_zero_block(std::size_t k) {
+  ArrowBlock& b = blocks[k];
+  b.band.set_zero();
+  b.lower_coupling.setZero();
+  b.upper_coupling.setZero();
+}
+
+namespace {
+void combine_block(ArrowBlock& o, double a, const ArrowBlock& bx, double b, const ArrowBlock& by,
+                   double c, const ArrowBlock& bz) {
+  o.band.set_combination(a, bx.band, b, by.band, c, bz.band);
+  o.lower_coupling = a * bx.lower_coupling + b * by.lower_coupling + c * bz.lower_coupling;
+  o.upper_coupling = a * bx.upper_coupling + b * by.upper_coupling + c * bz.upper_coupling;
+}
+}  // namespace
+
 void ArrowMatrix::set_combination(double a, const ArrowMatrix& x, double b, const ArrowMatrix& y,
                                   double c, const ArrowMatrix& z) {
   assert(x.blocks.size() == blocks.size() && y.blocks.size() == blocks.size() &&
          z.blocks.size() == blocks.size());
   body = a * x.body + b * y.body + c * z.body;
   for (std::size_t k = 0; k < blocks.size(); ++k) {
-    ArrowBlock& o = blocks[k];
-    const ArrowBlock &bx = x.blocks[k], &by = y.blocks[k], &bz = z.blocks[k];
-    o.band.set_combination(a, bx.band, b, by.band, c, bz.band);
-    o.lower_coupling = a * bx.lower_coupling + b * by.lower_coupling + c * bz.lower_coupling;
-    o.upper_coupling = a * bx.upper_coupling + b * by.upper_coupling + c * bz.upper_coupling;
+    combine_block(blocks[k], a, x.blocks[k], b, y.blocks[k], c, z.blocks[k]);
+  }
+}
+
+void ArrowMatrix::set_combination_blocks(double a, const ArrowMatrix& x, double b,
+                                         const ArrowMatrix& y, double c, const ArrowMatrix& z,
+                                         const std::vector<char>& which) {
+  assert(x.blocks.size() == blocks.size() && y.blocks.size() == blocks.size() &&
+         z.blocks.size() == blocks.size() && which.size() == blocks.size());
+  for (std::size_t k = 0; k < blocks.size(); ++k) {
+    if (which[k]) combine_block(blocks[k], a, x.blocks[k], b, y.blocks[k], c, z.blocks[k]);
   }
 }
 

@@ -41,12 +41,18 @@ class ArrowMatrix {
   int body_size() const { return static_cast<int>(body.rows()); }
 
   void set_zero();
+  /// Zeroes line block k: its band and its couplings with the bodies.
+  void set_zero_block(std::size_t k);
   /// this += c * other (same shape).
   void add_scaled(double c, const ArrowMatrix& other);
   /// this = a x + b y + c z (the same shape), in one pass over the storage: the Newton matrix
   /// from M, C and K.
   void set_combination(double a, const ArrowMatrix& x, double b, const ArrowMatrix& y, double c,
                        const ArrowMatrix& z);
+  /// The same for the line blocks marked in `blocks` (one flag per block) only; the bodies'
+  /// block and the other lines are left as they are.
+  void set_combination_blocks(double a, const ArrowMatrix& x, double b, const ArrowMatrix& y,
+                              double c, const ArrowMatrix& z, const std::vector<char>& blocks);
   /// A x.
   core::VecX multiply(const core::VecX& x) const;
   /// The whole matrix, dense (tests, and the dense fallback for small systems).

@@ -156,52 +156,96 @@ void ArrowSolver::factor_block(const ArrowBlock& src, std::size_t k) {
   }
 }
 
+namespace {
+// Equilibration by the diagonal; a zero diagonal (a constraint's multiplier, or a coordinate
+// only pivoting can reach) keeps its units and is left to the pivot test.
+bool set_scale(core::VecX& scale, const std::vector<bool>& fixed, int i, double diagonal) {
+  const double d = fixed[static_cast<std::size_t>(i)] ? 1.0 : std::abs(diagonal);
+  scale(i) = d > 0.0 ? 1.0 / std::sqrt(d) : 1.0;
+  return std::isfinite(d);
+}
+}  // namespace
+
+bool ArrowSolver::scale_block(const ArrowBlock& blk, int* bad) {
+  for (int j = 0; j < blk.band.size(); ++j) {
+    if (!set_scale(scale_, fixed_, blk.offset + j, blk.band(j, j))) {
+      *bad = blk.offset + j;
+      return false;
+    }
+  }
+  return true;
+}
+
 std::optional<int> ArrowSolver::factor(const ArrowMatrix& a, const std::vector<bool>& fixed,
                                        int threads) {
   reshape(a);
   threads_ = std::max(1, threads);
   fixed_ = fixed;
   fixed_.resize(static_cast<std::size_t>(n_), false);
-
-  // Equilibration by the diagonal; a zero diagonal (a constraint's multiplier, or a
-  // coordinate only pivoting can reach) keeps its units and is left to the pivot test.
-  const auto set_scale = [&](int i, double diagonal) {
-    const double d = fixed_[static_cast<std::size_t>(i)] ? 1.0 : std::abs(diagonal);
-    scale_(i) = d > 0.0 ? 1.0 / std::sqrt(d) : 1.0;
-    return std::isfinite(d);
-  };
   for (int i = 0; i < nb_; ++i) {
-    if (!set_scale(i, a.body(i, i))) return i;
+    if (!set_scale(scale_, fixed_, i, a.body(i, i))) return i;
   }
+  int bad = 0;
   for (const ArrowBlock& blk : a.blocks) {
-    for (int j = 0; j < blk.band.size(); ++j) {
-      if (!set_scale(blk.offset + j, blk.band(j, j))) return blk.offset + j;
-    }
+    if (!scale_block(blk, &bad)) return bad;
   }
-
-  // The lines are independent; each writes only its own factors, so the result does not
-  // depend on the number of threads.
-  const int nblocks = static_cast<int>(a.blocks.size());
-#pragma omp parallel for num_threads(threads_) schedule(dynamic) if (threads_ > 1 && nblocks > 1)
-  for (int k = 0; k < nblocks; ++k) {
-    factor_block(a.blocks[static_cast<std::size_t>(k)], static_cast<std::size_t>(k));
-  }
-  solve_work_ = 0.0;
-  for (const BlockFactor& f : factors_) {
-    if (f.failure >= 0) return f.failure;
-    solve_work_ += static_cast<double>(f.lu.size()) *
-                   (2.0 * f.lu.lower() + f.lu.upper() + static_cast<double>(f.touched.size()));
-  }
+  if (auto failed = factor_blocks(a, nullptr)) return failed;
   if (nb_ == 0) return std::nullopt;
-
-  // S = B - sum_k U_k (A_k^-1 L_k), summed in block order.
+  body_.resize(nb_, nb_);
   for (int c = 0; c < nb_; ++c) {
     const bool fc = fixed_[static_cast<std::size_t>(c)];
     for (int r = 0; r < nb_; ++r) {
-      s_(r, c) = (fc || fixed_[static_cast<std::size_t>(r)]) ? (r == c ? 1.0 : 0.0)
-                                                             : a.body(r, c) * scale_(r) * scale_(c);
+      body_(r, c) = (fc || fixed_[static_cast<std::size_t>(r)])
+                        ? (r == c ? 1.0 : 0.0)
+                        : a.body(r, c) * scale_(r) * scale_(c);
     }
   }
+  return factor_schur();
+}
+
+std::optional<int> ArrowSolver::refactor_blocks(const ArrowMatrix& a,
+                                                const std::vector<char>& which) {
+  assert(a.size() == n_ && a.body_size() == nb_ && a.blocks.size() == factors_.size() &&
+         which.size() == factors_.size());
+  int bad = 0;
+  for (std::size_t k = 0; k < which.size(); ++k) {
+    if (which[k] && !scale_block(a.blocks[k], &bad)) return bad;
+  }
+  if (auto failed = factor_blocks(a, &which)) return failed;
+  if (nb_ == 0) return std::nullopt;
+  return factor_schur();
+}
+
+std::optional<int> ArrowSolver::factor_blocks(const ArrowMatrix& a,
+                                              const std::vector<char>* which) {
+  // The lines are independent; each writes only its own factors, so the result does not
+  // depend on the number of threads.
+  std::vector<int> todo;
+  todo.reserve(a.blocks.size());
+  for (std::size_t k = 0; k < a.blocks.size(); ++k) {
+    if (!which || (*which)[k]) todo.push_back(static_cast<int>(k));
+  }
+  const int count = static_cast<int>(todo.size());
+#pragma omp parallel for num_threads(threads_) schedule(dynamic) if (threads_ > 1 && count > 1)
+  for (int q = 0; q < count; ++q) {
+    const auto k = static_cast<std::size_t>(todo[static_cast<std::size_t>(q)]);
+    factor_block(a.blocks[k], k);
+  }
+  solve_work_ = 0.0;
+  for (const int k : todo) {
+    if (factors_[static_cast<std::size_t>(k)].failure >= 0)
+      return factors_[static_cast<std::size_t>(k)].failure;
+  }
+  for (const BlockFactor& f : factors_) {
+    solve_work_ += static_cast<double>(f.lu.size()) *
+                   (2.0 * f.lu.lower() + f.lu.upper() + static_cast<double>(f.touched.size()));
+  }
+  return std::nullopt;
+}
+
+std::optional<int> ArrowSolver::factor_schur() {
+  // S = B - sum_k U_k (A_k^-1 L_k), summed in block order.
+  s_ = body_;
   for (std::size_t k = 0; k < factors_.size(); ++k) {
     const BlockFactor& f = factors_[k];
     const core::MatX& u = shape_[k].upper_coupling;

@@ -26,6 +26,12 @@ class ArrowSolver {
   /// index of a coordinate that makes A (numerically) singular, or nothing on success.
   /// `threads` > 1 factors the line blocks in parallel (OpenMP).
   std::optional<int> factor(const ArrowMatrix& a, const std::vector<bool>& fixed, int threads = 1);
+  /// After factor(): factorises again only the line blocks marked in `blocks` (one flag per
+  /// block), from their values in a (the shape and fixed coordinates of the last factor());
+  /// the bodies' block and the other lines keep the values they were factorised with. The
+  /// equilibration of the body coordinates is kept, so the kept factors stay consistent.
+  /// Returns a coordinate that makes the matrix singular, or nothing on success.
+  std::optional<int> refactor_blocks(const ArrowMatrix& a, const std::vector<char>& blocks);
   /// Solves A x = b (fixed rows of b are ignored and their x is 0). Requires factor().
   core::VecX solve(const core::VecX& b) const;
 
@@ -48,6 +54,13 @@ class ArrowSolver {
   void reshape(const ArrowMatrix& a);
   /// Scales, fixes and factors block k, then A_k^-1 L_k.
   void factor_block(const ArrowBlock& src, std::size_t k);
+  /// The equilibration of block k's coordinates; false if its diagonal is not finite (the
+  /// coordinate in *bad).
+  bool scale_block(const ArrowBlock& blk, int* bad);
+  /// Factors the marked blocks (all when `which` is null) in parallel; the first failure.
+  std::optional<int> factor_blocks(const ArrowMatrix& a, const std::vector<char>* which);
+  /// S = B - sum_k U_k A_k^-1 L_k from the kept scaled B and every block's factors; its LU.
+  std::optional<int> factor_schur();
 
   int nb_ = 0, n_ = 0;
   int threads_ = 1;
@@ -56,7 +69,8 @@ class ArrowSolver {
   std::vector<bool> fixed_;
   std::vector<ArrowBlock> shape_;  ///< offsets and U_k of the (scaled) blocks (no band, no L_k)
   std::vector<BlockFactor> factors_;
-  core::MatX s_;  ///< S before its LU (kept to reuse the storage)
+  core::MatX body_;  ///< B scaled, fixed rows and columns the identity (refactor_blocks)
+  core::MatX s_;     ///< S before its LU (kept to reuse the storage)
   Eigen::PartialPivLU<core::MatX> schur_;
 };
 

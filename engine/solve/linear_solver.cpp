@@ -21,6 +21,16 @@ std::optional<int> LinearSolver::factor(const ArrowMatrix& a, const std::vector<
   return bad;
 }
 
+std::optional<int> LinearSolver::refactor_blocks(const ArrowMatrix& a,
+                                                 const std::vector<bool>& fixed,
+                                                 const std::vector<char>& blocks) {
+  if (!factored_ || kind_ != SolverKind::arrow) return factor(a, fixed);
+  factored_ = false;
+  auto bad = arrow_.refactor_blocks(a, blocks);
+  factored_ = !bad;
+  return bad;
+}
+
 core::VecX LinearSolver::solve(const core::VecX& b) const {
   return kind_ == SolverKind::arrow ? arrow_.solve(b) : sparse_->solve(b);
 }

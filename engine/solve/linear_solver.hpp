@@ -27,6 +27,10 @@ class LinearSolver {
   /// Factorises A (fixed rows and columns replaced by the identity). Returns a coordinate
   /// that makes A singular, or nothing on success.
   std::optional<int> factor(const ArrowMatrix& a, const std::vector<bool>& fixed);
+  /// After factor(): the line blocks marked in `blocks` have changed in a, nothing else has
+  /// (ArrowSolver::refactor_blocks); the general sparse LU factorises the whole of a again.
+  std::optional<int> refactor_blocks(const ArrowMatrix& a, const std::vector<bool>& fixed,
+                                     const std::vector<char>& blocks);
   /// Solves A x = b with the last factorisation (fixed rows: x = 0).
   core::VecX solve(const core::VecX& b) const;
   bool factored() const { return factored_; }

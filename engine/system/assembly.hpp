@@ -34,7 +34,14 @@ class Assembly {
   int size() const { return static_cast<int>(residual.size()); }
   /// Zeroes everything; with_tangent = false skips the matrices (residual-only evaluations).
   void reset(bool with_tangent);
-  bool with_tangent() const { return with_tangent_; }
+  /// Zeroes the residual and the tangents of the line blocks marked in `blocks` (one flag per
+  /// block) only: the bodies' block and the other lines keep their last tangents. A partial
+  /// refresh of a modified-Newton matrix (time/generalized_alpha.hpp).
+  void reset_blocks(const std::vector<char>& blocks);
+  /// Whether this evaluation adds to the bodies' block of K, C and M.
+  bool body_tangent() const { return body_tangent_; }
+  /// Whether this evaluation adds to line block k: its band and its couplings with the bodies.
+  bool block_tangent(std::size_t k) const { return block_tangent_[k] != 0; }
 
   /// Adds r to the residual rows [offset, offset + r.size()) and |r| to their force scale.
   template <typename Derived>
@@ -48,7 +55,8 @@ class Assembly {
   solve::ArrowMatrix K, C, M;
 
  private:
-  bool with_tangent_ = true;
+  bool body_tangent_ = true;
+  std::vector<char> block_tangent_;  ///< one flag per line block
 };
 
 /// A part of the model that contributes forces: a body, a spring, a line ...

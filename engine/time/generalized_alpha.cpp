@@ -1,5 +1,6 @@
 #include "engine/time/generalized_alpha.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -24,30 +25,43 @@ AlphaCoefficients AlphaCoefficients::from_rho_infinity(double rho) {
   return c;
 }
 
-double scaled_residual(const system::Assembly& a, const std::vector<bool>& fixed, int* worst) {
+double scaled_residual(const system::Assembly& a, const std::vector<bool>& fixed, int* worst,
+                       std::vector<double>* parts) {
   // A floor keeps rows where nothing acts (all forces zero) from dividing by zero.
   const double floor = 1e-12 * a.scale.maxCoeff() + 1e-300;
   const double* r = a.residual.data();
   const double* sc = a.scale.data();
-  // compared without a division (|r_i| > m (s_i + floor)); divided only where the largest
-  // grows. A NaN in either fails the comparison and is returned as it is.
-  double largest = 0.0;
+  // Part by part (the bodies, then each line block), compared without a division
+  // (|r_i| > m (s_i + floor)); divided only where the part's largest grows. A NaN in either
+  // fails the comparison and is returned as it is.
+  const std::size_t nparts = 1 + a.K.blocks.size();
+  if (parts) parts->assign(nparts, 0.0);
+  double overall = 0.0;
   int at = 0;
-  for (int i = 0; i < a.size(); ++i) {
-    if (fixed[static_cast<std::size_t>(i)]) continue;
-    const double ri = std::abs(r[i]);
-    if (!(ri <= largest * (sc[i] + floor))) {
-      const double ratio = ri / (sc[i] + floor);
-      if (std::isnan(ratio)) {
-        if (worst) *worst = i;
-        return ratio;
+  for (std::size_t p = 0; p < nparts; ++p) {
+    const int begin = p == 0 ? 0 : a.K.blocks[p - 1].offset;
+    const int end = p == 0 ? a.K.body_size() : begin + a.K.blocks[p - 1].band.size();
+    double largest = 0.0;
+    for (int i = begin; i < end; ++i) {
+      if (fixed[static_cast<std::size_t>(i)]) continue;
+      const double ri = std::abs(r[i]);
+      if (!(ri <= largest * (sc[i] + floor))) {
+        const double ratio = ri / (sc[i] + floor);
+        if (std::isnan(ratio)) {
+          if (worst) *worst = i;
+          return ratio;
+        }
+        largest = ratio;
+        if (largest > overall) {
+          overall = largest;
+          at = i;
+        }
       }
-      largest = ratio;
-      at = i;
     }
+    if (parts) (*parts)[p] = largest;
   }
   if (worst) *worst = at;
-  return largest;
+  return overall;
 }
 
 double relative_increment(const core::VecX& dq, const core::VecX& magnitude, const core::VecX& q,
@@ -91,8 +105,13 @@ core::VecX GeneralizedAlpha::initial_acceleration(const core::VecX& q, const cor
   return solver_.solve(-assembly_.residual);
 }
 
-void GeneralizedAlpha::form_tangent(double c_m, double c_c, double c_k) {
-  tangent_.set_combination(c_m, assembly_.M, c_c, assembly_.C, c_k, assembly_.K);
+void GeneralizedAlpha::form_tangent(double c_m, double c_c, double c_k,
+                                    const std::vector<char>* blocks) {
+  if (blocks) {
+    tangent_.set_combination_blocks(c_m, assembly_.M, c_c, assembly_.C, c_k, assembly_.K, *blocks);
+  } else {
+    tangent_.set_combination(c_m, assembly_.M, c_c, assembly_.C, c_k, assembly_.K);
+  }
   if (!options_.partitioned) return;
   // `iteration`: each body alone, the lines alone; the coupling forces stay in the residual
   const int nb = tangent_.body_size();
@@ -103,10 +122,29 @@ void GeneralizedAlpha::form_tangent(double c_m, double c_c, double c_k) {
       }
     }
   }
-  for (auto& blk : tangent_.blocks) {
-    blk.lower_coupling.setZero();
-    blk.upper_coupling.setZero();
+  for (std::size_t k = 0; k < tangent_.blocks.size(); ++k) {
+    if (blocks && !(*blocks)[k]) continue;
+    tangent_.blocks[k].lower_coupling.setZero();
+    tangent_.blocks[k].upper_coupling.setZero();
   }
+}
+
+bool GeneralizedAlpha::select_slow_blocks() {
+  if (!options_.refresh_per_line || parts_.size() != previous_parts_.size()) return false;
+  const auto slow = [&](std::size_t p) {
+    return parts_[p] > options_.tolerance && !(parts_[p] <= kRefactorRate * previous_parts_[p]);
+  };
+  // The bodies' block is shared by every line (through the Schur complement and its
+  // equilibration): when it converges slowly, everything is refreshed.
+  if (tangent_.body_size() > 0 && slow(0)) return false;
+  slow_blocks_.assign(tangent_.blocks.size(), 0);
+  bool any = false, all = true;
+  for (std::size_t k = 0; k < slow_blocks_.size(); ++k) {
+    slow_blocks_[k] = slow(k + 1) ? 1 : 0;
+    any = any || slow_blocks_[k];
+    all = all && slow_blocks_[k];
+  }
+  return any && !all;
 }
 
 int GeneralizedAlpha::step(Kinematics& s, double h) {
@@ -148,9 +186,14 @@ int GeneralizedAlpha::step(Kinematics& s, double h) {
   int worst = 0;
   // a factorisation of an earlier step is kept while it converges fast (reuse_tangent)
   bool fresh = !(options_.reuse_tangent && solver_.factored() && factored_h_ == h);
+  bool partial = false;  // only the slow lines' blocks are refreshed (slow_blocks_)
   auto evaluate = [&](bool with_tangent) {
     const auto t0 = Clock::now();
-    assembly_.reset(with_tangent);
+    if (partial) {
+      assembly_.reset_blocks(slow_blocks_);
+    } else {
+      assembly_.reset(with_tangent);
+    }
     sys_.assemble({q_f, v_f, a_m, t_f, ramp, false}, assembly_);
     assembly_s_ += std::chrono::duration<double>(Clock::now() - t0).count();
   };
@@ -161,7 +204,8 @@ int GeneralizedAlpha::step(Kinematics& s, double h) {
     v_f = (1.0 - af) * v + af * v_n;
     a_m = (1.0 - am) * a + am * a_n;
     evaluate(fresh);
-    residual = scaled_residual(assembly_, sys_.fixed(), &worst);
+    previous_parts_.swap(parts_);
+    residual = scaled_residual(assembly_, sys_.fixed(), &worst, &parts_);
     if (!std::isfinite(residual)) {
       throw core::NumericalError(s.t_s + h, sys_.dof_name(worst),
                                  "the state is no longer finite (NaN or infinity)");
@@ -185,18 +229,27 @@ int GeneralizedAlpha::step(Kinematics& s, double h) {
     }
     if (it == options_.max_iterations) break;
     if (!fresh && !(residual <= kRefactorRate * previous)) {
-      fresh = true;  // the kept factorisation converges too slowly here: a new tangent
+      // The kept factorisation converges too slowly here: a new tangent, of only the lines
+      // that converge slowly when the others still do (a touchdown moving along one line).
+      partial = select_slow_blocks();
+      fresh = !partial;
       evaluate(true);
     }
     const auto t0 = Clock::now();
-    if (fresh) {
-      form_tangent((1.0 - am) * da_dq, (1.0 - af) * dv_dq, 1.0 - af);
-      if (auto bad = solver_.factor(tangent_, sys_.fixed())) {
+    if (fresh || partial) {
+      const double c_m = (1.0 - am) * da_dq, c_c = (1.0 - af) * dv_dq, c_k = 1.0 - af;
+      form_tangent(c_m, c_c, c_k, partial ? &slow_blocks_ : nullptr);
+      const auto bad = partial ? solver_.refactor_blocks(tangent_, sys_.fixed(), slow_blocks_)
+                               : solver_.factor(tangent_, sys_.fixed());
+      if (bad) {
         factored_h_ = 0.0;
         throw core::NumericalError(s.t_s + h, sys_.dof_name(*bad), "singular Newton matrix");
       }
       factored_h_ = h;
       ++total_factorisations_;
+      long blocks = static_cast<long>(tangent_.blocks.size());
+      if (partial) blocks = std::count(slow_blocks_.begin(), slow_blocks_.end(), char{1});
+      total_block_factorisations_ += blocks;
     }
     dq_ = solver_.solve(assembly_.residual);
     incremented = true;
@@ -204,6 +257,7 @@ int GeneralizedAlpha::step(Kinematics& s, double h) {
     q -= dq_;
     previous = residual;
     fresh = !options_.reuse_tangent;
+    partial = false;
   }
   std::ostringstream detail;
   detail << "Newton did not converge in " << options_.max_iterations

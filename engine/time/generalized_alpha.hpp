@@ -28,8 +28,10 @@ struct AlphaCoefficients {
 };
 
 /// Convergence of a Newton solve: max_i |R_i| / (scale_i + floor) <= tolerance, where scale_i
-/// sums the magnitudes of the forces that met in row i.
-double scaled_residual(const system::Assembly& a, const std::vector<bool>& fixed, int* worst);
+/// sums the magnitudes of the forces that met in row i. `parts`, if given, receives the same
+/// maximum over the body rows, then over each line block's rows.
+double scaled_residual(const system::Assembly& a, const std::vector<bool>& fixed, int* worst,
+                       std::vector<double>* parts = nullptr);
 
 /// Size of a Newton increment dq against the coordinates: max_i |dq_i| / (magnitude_i +
 /// |q_i| + |moved_i|), magnitude the system's (System::magnitudes()), moved an extra size
@@ -52,6 +54,11 @@ struct StepperOptions {
   /// refactor when the residual falls by less than kRefactorRate per iteration or the step
   /// size changes. The converged step is the same to the tolerance.
   bool reuse_tangent = true;
+  /// With reuse_tangent: when the kept factorisation converges too slowly in some lines'
+  /// rows only (their scaled residual above the tolerance and falling by less than
+  /// kRefactorRate) while the bodies' rows and the other lines still converge, only those
+  /// lines' tangents are assembled and their blocks factorised again; otherwise everything.
+  bool refresh_per_line = true;
   solve::SolverKind solver = solve::SolverKind::arrow;
   int threads = 1;  ///< for the line blocks of the solve
 };
@@ -79,8 +86,11 @@ class GeneralizedAlpha {
   int step(Kinematics& state, double h_s);
 
   long total_iterations() const { return total_iterations_; }
-  /// Factorisations of the Newton matrix so far (with reuse, far fewer than iterations).
+  /// Factorisations of the Newton matrix so far (with reuse, far fewer than iterations),
+  /// whole or of some lines' blocks only.
   long total_factorisations() const { return total_factorisations_; }
+  /// Line blocks factorised so far (a whole factorisation counts every line).
+  long total_block_factorisations() const { return total_block_factorisations_; }
   /// Wall time spent assembling (residuals and tangents) and in the linear solver, s.
   double assembly_seconds() const { return assembly_s_; }
   double solve_seconds() const { return solve_s_; }
@@ -90,7 +100,11 @@ class GeneralizedAlpha {
   StepperOptions options_;
   AlphaCoefficients c_;
   /// The Newton matrix c_m M + c_c C + K, without the couplings `partitioned` drops.
-  void form_tangent(double c_m, double c_c, double c_k);
+  void form_tangent(double c_m, double c_c, double c_k, const std::vector<char>* blocks);
+  /// Marks in slow_blocks_ the lines whose rows converge slowly (refresh_per_line); false
+  /// when the whole matrix is to be refreshed instead (the bodies' rows are slow, or every
+  /// line is, or none is).
+  bool select_slow_blocks();
 
   system::Assembly assembly_;
   solve::ArrowMatrix tangent_;
@@ -104,7 +118,9 @@ class GeneralizedAlpha {
   // step(): the state at the step's start, the unknown and its rates, the alpha points
   core::VecX q_n_, v_n_, a_n_, q_, v_, a_, q_f_, v_f_, a_m_;
   std::vector<int> block_;  ///< partition of each body coordinate (its body's index)
-  long total_iterations_ = 0, total_factorisations_ = 0;
+  std::vector<double> parts_, previous_parts_;  ///< scaled_residual's parts, this and last
+  std::vector<char> slow_blocks_;               ///< the lines to refresh (select_slow_blocks)
+  long total_iterations_ = 0, total_factorisations_ = 0, total_block_factorisations_ = 0;
   double assembly_s_ = 0.0, solve_s_ = 0.0;
 };
 

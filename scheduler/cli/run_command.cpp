@@ -36,6 +36,7 @@ void print_profile(const model::Case& c, const RunTiming& t, double write_s) {
   j.key("steps").integer(t.steps);
   j.key("newton_iterations").integer(t.newton_iterations);
   j.key("factorisations").integer(t.factorisations);
+  j.key("line_factorisations").integer(t.line_factorisations);
   j.key("assembly_s").number(t.assembly_s);
   j.key("solve_s").number(t.solve_s);
   j.key("peak_rss_kib").integer(peak_rss_kib());

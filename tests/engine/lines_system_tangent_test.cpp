@@ -6,7 +6,9 @@
 // end springs to 2.5e8 N and bury the differences in round-off.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
+#include <string>
 
 #include "engine/bodies/kinematics.hpp"
 #include "engine/system/system.hpp"
@@ -131,6 +133,62 @@ TEST(LinesSystemTangent, LineOnABodyMatchesFiniteDifferences) {
 
 TEST(LinesSystemTangent, RotationalEndSpringsMatchFiniteDifferences) {
   check_tangents(with_rotational_springs(), "rotational end springs");
+}
+
+// A partial refresh of the tangent (Assembly::reset_blocks, used by the time stepper when only
+// some lines converge slowly): the marked line's band and couplings are those of a whole
+// evaluation at the new state; the bodies' block (to which the body, its hull loads and both
+// lines' end springs add) and the unmarked line keep the values of the last evaluation; the
+// residual is whole.
+TEST(LinesSystemTangent, PartialEvaluationRefreshesOnlyTheMarkedLine) {
+  std::string text = with_rotational_springs();
+  text.replace(text.find("analysis:"), 0,
+               "  - name: l2\n"
+               "    end_a: {anchor: [-240, -60, -150]}\n"
+               "    end_b: {body: buoy, point: [-9, -2, -20]}\n"
+               "    segments: [{type: chain, length: 290, elements: 3}]\n");
+  const auto sys = fs::engine::system::build_system(fs::testing::case_from_yaml(text));
+  const int n = sys.size();
+  ASSERT_EQ(sys.lines().size(), 2u);
+  VecX q1 = sys.initial_q(), v = VecX::Zero(n), a = VecX::Zero(n);
+  for (int i = 0; i < n; ++i) {
+    v(i) = 0.2 * std::cos(0.7 * i);
+    a(i) = 0.03 * std::sin(1.9 * i);
+  }
+  VecX q2 = q1;
+  for (int i = 0; i < n; ++i) q2(i) += (i < 6 ? 0.01 : 0.03) * std::sin(1.3 * i + 0.2);
+
+  fs::engine::system::Assembly last = sys.make_assembly();
+  last.reset(true);
+  sys.assemble({q1, v, a, 2.0, 1.0, false}, last);
+  fs::engine::system::Assembly whole = sys.make_assembly();
+  whole.reset(true);
+  sys.assemble({q2, v, a, 2.0, 1.0, false}, whole);
+  fs::engine::system::Assembly partial = last;  // the kept tangents
+  partial.reset_blocks({0, 1});
+  EXPECT_FALSE(partial.body_tangent());
+  sys.assemble({q2, v, a, 2.0, 1.0, false}, partial);
+
+  // (an unrefreshed line's residual comes from the residual-only kernel: equal to round-off)
+  const VecX yardstick = whole.scale.array() + 1.0;
+  EXPECT_LT((partial.residual - whole.residual).cwiseQuotient(yardstick).cwiseAbs().maxCoeff(),
+            1e-13);
+  EXPECT_LT((partial.scale - whole.scale).cwiseQuotient(yardstick).cwiseAbs().maxCoeff(), 1e-13);
+  const fs::engine::solve::ArrowMatrix* got[3] = {&partial.K, &partial.C, &partial.M};
+  const fs::engine::solve::ArrowMatrix* kept[3] = {&last.K, &last.C, &last.M};
+  const fs::engine::solve::ArrowMatrix* fresh[3] = {&whole.K, &whole.C, &whole.M};
+  for (int m = 0; m < 3; ++m) {
+    SCOPED_TRACE("matrix " + std::string("KCM").substr(static_cast<std::size_t>(m), 1));
+    EXPECT_EQ(got[m]->body, kept[m]->body);
+    EXPECT_EQ(got[m]->blocks[0].band.to_dense(), kept[m]->blocks[0].band.to_dense());
+    EXPECT_EQ(got[m]->blocks[0].lower_coupling, kept[m]->blocks[0].lower_coupling);
+    EXPECT_EQ(got[m]->blocks[1].band.to_dense(), fresh[m]->blocks[1].band.to_dense());
+    EXPECT_EQ(got[m]->blocks[1].lower_coupling, fresh[m]->blocks[1].lower_coupling);
+    EXPECT_EQ(got[m]->blocks[1].upper_coupling, fresh[m]->blocks[1].upper_coupling);
+  }
+  // the states differ enough that a kept block is not also a fresh one
+  EXPECT_GT((last.K.blocks[1].band.to_dense() - whole.K.blocks[1].band.to_dense()).norm(), 0.0);
+  EXPECT_GT((last.K.body - whole.K.body).norm(), 0.0);
 }
 
 }  // namespace

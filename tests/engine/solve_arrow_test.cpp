@@ -595,4 +595,64 @@ TEST(SolveArrowSolver, RefactorAfterSetZeroReusesStorage) {
   }
 }
 
+// A partial refresh: only the marked line blocks are factorised again from the new matrix;
+// the bodies' block and the unmarked lines keep the values of the last factorisation, even
+// where the matrix handed over has changed them.
+TEST(SolveArrowSolver, RefactorBlocksUsesOnlyTheMarkedBlocks) {
+  std::mt19937 rng(17);
+  for (const int nb : {0, 12}) {
+    for (const auto& shapes : {three_lines(), thirteen_lines()}) {
+      for (const bool with_fixed : {false, true}) {
+        SCOPED_TRACE("nb " + std::to_string(nb) + ", " + std::to_string(shapes.size()) + " blocks" +
+                     (with_fixed ? ", fixed" : ""));
+        ArrowMatrix kept = random_arrow(nb, shapes, rng, true);
+        const std::vector<bool> fixed =
+            with_fixed ? some_fixed(kept)
+                       : std::vector<bool>(static_cast<std::size_t>(kept.size()), false);
+        ArrowSolver solver;
+        ASSERT_FALSE(solver.factor(kept, fixed).has_value());
+        for (int round = 0; round < 3; ++round) {
+          const ArrowMatrix next = random_arrow(nb, shapes, rng, round % 2 == 0);
+          std::vector<char> which(shapes.size(), 0);
+          for (std::size_t k = 0; k < which.size(); ++k) which[k] = (k + round) % 3 == 0;
+          // what the solver must now factor: the kept matrix with the marked blocks replaced
+          for (std::size_t k = 0; k < which.size(); ++k) {
+            if (which[k]) kept.blocks[k] = next.blocks[k];
+          }
+          ASSERT_FALSE(solver.refactor_blocks(next, which).has_value()) << "round " << round;
+          const VecX b = random_vector(kept.size(), rng);
+          const VecX x = solver.solve(b);
+          const MatX m = fixed_dense(kept, fixed);
+          const VecX r = fixed_rhs(b, fixed);
+          EXPECT_LT(backward_error(m, x, r), 1e-13) << "round " << round;
+          const VecX x_ref = m.partialPivLu().solve(r);
+          const VecX s = m.diagonal().cwiseAbs().cwiseSqrt().unaryExpr(
+              [](double v) { return v > 0.0 ? v : 1.0; });
+          EXPECT_LT((x - x_ref).cwiseProduct(s).norm() / x_ref.cwiseProduct(s).norm(), 1e-9)
+              << "round " << round;
+        }
+      }
+    }
+  }
+}
+
+TEST(SolveArrowSolver, RefactorBlocksReportsASingularMarkedBlock) {
+  std::mt19937 rng(19);
+  ArrowMatrix a = random_arrow(6, three_lines(), rng, false);
+  const std::vector<bool> none(static_cast<std::size_t>(a.size()), false);
+  ArrowSolver solver;
+  ASSERT_FALSE(solver.factor(a, none).has_value());
+  // block 1's column 7 zero: that coordinate is named
+  auto& blk = a.blocks[1];
+  for (int i = std::max(0, 7 - blk.band.upper()); i <= 7 + blk.band.lower(); ++i) {
+    blk.band(i, 7) = 0.0;
+  }
+  blk.upper_coupling.col(7).setZero();
+  EXPECT_EQ(solver.refactor_blocks(a, {0, 1, 0}), std::optional<int>(blk.offset + 7));
+  // unmarked, the same singular block is not looked at
+  ArrowSolver other;
+  ASSERT_FALSE(other.factor(random_arrow(6, three_lines(), rng, false), none).has_value());
+  EXPECT_FALSE(other.refactor_blocks(a, {1, 0, 1}).has_value());
+}
+
 }  // namespace
