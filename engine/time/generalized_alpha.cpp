@@ -6,6 +6,7 @@
 #include <limits>
 #include <sstream>
 
+#include "engine/core/clones.hpp"
 #include "engine/core/errors.hpp"
 #include "engine/loads/applied_load.hpp"
 
@@ -14,6 +15,30 @@ namespace {
 // A Newton increment this small relative to the coordinates is at the limit of double
 // precision: further iterations only stir round-off.
 constexpr double kRoundOffStep = 1e-14;
+
+// Newmark's rates of q and the alpha points where the residual is evaluated, in one pass
+// over the unknowns (five separate vector expressions cost 7 % of a line run).
+FLOATSWEEP_VECTOR_CLONES void alpha_points(const AlphaCoefficients& c, double h,
+                                           const core::VecX& q_n, const core::VecX& v_n,
+                                           const core::VecX& a_n, const core::VecX& q,
+                                           core::VecX& a, core::VecX& v, core::VecX& q_f,
+                                           core::VecX& v_f, core::VecX& a_m) {
+  const double da_dq = 1.0 / (c.beta * h * h), a_a = 0.5 / c.beta - 1.0;
+  const double v_a = h * (1.0 - c.gamma), v_anew = h * c.gamma;
+  const double af = c.alpha_f, am = c.alpha_m;
+  const Eigen::Index n = q.size();
+  const double *qn = q_n.data(), *vn = v_n.data(), *an = a_n.data(), *qp = q.data();
+  double *ap = a.data(), *vp = v.data(), *qf = q_f.data(), *vf = v_f.data(), *amp = a_m.data();
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const double ai = da_dq * (qp[i] - qn[i] - h * vn[i]) - a_a * an[i];
+    const double vi = vn[i] + v_a * an[i] + v_anew * ai;
+    ap[i] = ai;
+    vp[i] = vi;
+    qf[i] = (1.0 - af) * qp[i] + af * qn[i];
+    vf[i] = (1.0 - af) * vi + af * vn[i];
+    amp[i] = (1.0 - am) * ai + am * an[i];
+  }
+}
 }  // namespace
 
 AlphaCoefficients AlphaCoefficients::from_rho_infinity(double rho) {
@@ -158,11 +183,17 @@ int GeneralizedAlpha::step(Kinematics& s, double h) {
   const double t_f = s.t_s + (1.0 - af) * h;
   const double ramp = loads::ramp_factor(t_f, options_.ramp_s);
   sys_.begin_step(s.t_s, h, af);
-  // Predictor: the Taylor series to the third derivative, the jerk from the last step (a
-  // better start saves Newton iterations; it does not change the converged step).
+  // Predictor: the Taylor series to the second derivative, and for the bodies to the third,
+  // the jerk from the last step (a better start saves Newton iterations; it does not change
+  // the converged step). The lines' unknowns carry the high frequencies that rho_inf < 1
+  // damps: their jerk from one step's difference re-excites them in the prediction (on the
+  // OC3 benchmark 6 % more Newton iterations with it than without).
   core::VecX& q = q_;
   q = q_n + h * v_n + 0.5 * h * h * a_n;
-  if (a_previous_.size() == q.size() && previous_h_ == h) q += (h * h / 6.0) * (a_n - a_previous_);
+  if (a_previous_.size() == q.size() && previous_h_ == h) {
+    const int nb = sys_.body_size();
+    q.head(nb) += (h * h / 6.0) * (a_n.head(nb) - a_previous_.head(nb));
+  }
   // Unknowns without inertia (a line's lambda) have no meaningful rates: Newmark's
   // relations give them the step-to-step mode of the constraint (theory.md section 7), which
   // rho_inf = 1 leaves undamped; they are extrapolated linearly from their last two values.
@@ -198,11 +229,7 @@ int GeneralizedAlpha::step(Kinematics& s, double h) {
     assembly_s_ += std::chrono::duration<double>(Clock::now() - t0).count();
   };
   for (int it = 0; it <= options_.max_iterations; ++it) {
-    a = da_dq * (q - q_n - h * v_n) - (0.5 / beta - 1.0) * a_n;
-    v = v_n + h * ((1.0 - gamma) * a_n + gamma * a);
-    q_f = (1.0 - af) * q + af * q_n;
-    v_f = (1.0 - af) * v + af * v_n;
-    a_m = (1.0 - am) * a + am * a_n;
+    alpha_points(c_, h, q_n, v_n, a_n, q, a, v, q_f, v_f, a_m);
     evaluate(fresh);
     previous_parts_.swap(parts_);
     residual = scaled_residual(assembly_, sys_.fixed(), &worst, &parts_);
