@@ -29,6 +29,8 @@ FLOATSWEEP_VECTOR_CLONES void alpha_points(const AlphaCoefficients& c, double h,
   const Eigen::Index n = q.size();
   const double *qn = q_n.data(), *vn = v_n.data(), *an = a_n.data(), *qp = q.data();
   double *ap = a.data(), *vp = v.data(), *qf = q_f.data(), *vf = v_f.data(), *amp = a_m.data();
+  // distinct vectors: GCC 12 does not vectorise this loop by itself, even with restrict
+#pragma omp simd
   for (Eigen::Index i = 0; i < n; ++i) {
     const double ai = da_dq * (qp[i] - qn[i] - h * vn[i]) - a_a * an[i];
     const double vi = vn[i] + v_a * an[i] + v_anew * ai;
