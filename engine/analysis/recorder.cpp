@@ -8,6 +8,8 @@ Recorder::Recorder(const system::System& sys)
       tension_(sys.springs().size()),
       line_a_(sys.lines().size()),
       line_b_(sys.lines().size()),
+      moment_a_(sys.lines().size()),
+      moment_b_(sys.lines().size()),
       node_t_(sys.lines().size()),
       shape_(sys.lines().size()) {}
 
@@ -25,6 +27,8 @@ void Recorder::record(double t_s, const core::VecX& q, const core::VecX& v) {
     const auto* line = sys_.lines()[l];
     line_a_[l].push_back(line->tension_a(q));
     line_b_[l].push_back(line->tension_b(q));
+    if (const auto m = line->end_moment_a(q)) moment_a_[l].push_back(*m);
+    if (const auto m = line->end_moment_b(q)) moment_b_[l].push_back(*m);
     for (const int n : line->outputs().nodes) node_t_[l].push_back(line->node_tension(q, n));
     if (line->outputs().shape) {
       for (int n = 0; n <= line->elements(); ++n) {
@@ -64,6 +68,16 @@ std::vector<core::Dataset> Recorder::datasets() const {
       u.values = a ? line_a_[l] : line_b_[l];
       for (double& x : u.values) x /= *mbl;
       out.push_back(std::move(u));
+    }
+    for (const bool a : {true, false}) {
+      const auto& moments = a ? moment_a_[l] : moment_b_[l];
+      if (moments.empty()) continue;
+      core::Dataset d;
+      d.path = "lines/" + line->name() + (a ? "/moment_a" : "/moment_b");
+      d.column_names = {"moment"};
+      d.column_units = {"N m"};
+      d.values = moments;
+      out.push_back(std::move(d));
     }
     if (!line->outputs().nodes.empty()) {
       core::Dataset d;

@@ -477,6 +477,28 @@ double LineComponent::tension_b(const core::VecX& q) const {
   return node_tension(q, elements());
 }
 
+std::optional<double> LineComponent::end_moment(const LineEndTarget& e, int node,
+                                               const core::VecX& q) const {
+  const double kr = e.rotational_stiffness_n_m_rad;
+  if (!(kr > 0)) return std::nullopt;
+  const int row = offset_ + 8 * node + 1;  // the node's tangent r'
+  const core::Vec3 r1(q(row), q(row + 2), q(row + 4));
+  core::Vec3 d = e.direction;
+  if (e.kind == model::LineEndKind::body) {
+    const bodies::Pose pose = bodies::make_pose(q.segment<6>(*e.body_offset));
+    d = bodies::point_position(pose, e.direction) - pose.q.head<3>();  // R d_b, as assembled
+  }
+  return kr * r1.normalized().cross(d).norm();
+}
+
+std::optional<double> LineComponent::end_moment_a(const core::VecX& q) const {
+  return end_moment(end_a_, 0, q);
+}
+
+std::optional<double> LineComponent::end_moment_b(const core::VecX& q) const {
+  return end_moment(end_b_, elements(), q);
+}
+
 core::Vec3 LineComponent::force_b(const core::VecX& q, double t_s, double ramp,
                                   bool statics) const {
   const int b = offset_ + 8 * elements();

@@ -131,6 +131,11 @@ class LineComponent : public system::Component {
   /// True tension (N) and global position (m) of node n (0 = end a ... elements() = end b).
   double node_tension(const core::VecX& q, int n) const;
   core::Vec3 node_position(const core::VecX& q, int n) const;
+  /// Bending moment of end a's / end b's rotational spring on the line in the state q,
+  /// k_r |tau x d| = k_r sin(angle between the end tangent and its direction), N m; nothing
+  /// when that end has no rotational spring.
+  std::optional<double> end_moment_a(const core::VecX& q) const;
+  std::optional<double> end_moment_b(const core::VecX& q) const;
   /// The force the line applies on whatever end b is attached to (its end spring), global, N.
   core::Vec3 force_b(const core::VecX& q, double t_s = 0.0, double ramp = 1.0,
                      bool statics = true) const;
@@ -159,6 +164,8 @@ class LineComponent : public system::Component {
   /// The rotational end spring of e at node `node`, if it has one.
   void assemble_end_rotation(const LineEndTarget& e, int node, const system::State& s,
                              system::Assembly& out) const;
+  /// end_moment_a / _b of end e at node `node`.
+  std::optional<double> end_moment(const LineEndTarget& e, int node, const core::VecX& q) const;
 
   std::string name_;
   std::vector<LineSegmentSpec> segments_;

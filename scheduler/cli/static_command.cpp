@@ -47,6 +47,8 @@ int static_command(const std::string& case_path, bool json) {
       for (int k = 0; k < 3; ++k) j.number(f(k));
       j.end_array();
       j.key("suspended_length").number(l->suspended_length(result.q));
+      if (const auto m = l->end_moment_a(result.q)) j.key("moment_a").number(*m);
+      if (const auto m = l->end_moment_b(result.q)) j.key("moment_b").number(*m);
       j.end_object();
     }
     j.end_object();
@@ -72,6 +74,8 @@ int static_command(const std::string& case_path, bool json) {
     std::printf("  line %-16s tension_a %14.6g N  tension_b %14.6g N  suspended %10.3f m\n",
                 l->name().c_str(), l->tension_a(result.q), l->tension_b(result.q),
                 l->suspended_length(result.q));
+    if (const auto m = l->end_moment_a(result.q)) std::printf("%24s moment_a %14.6g N m\n", "", *m);
+    if (const auto m = l->end_moment_b(result.q)) std::printf("%24s moment_b %14.6g N m\n", "", *m);
   }
   for (const auto* s : sys.springs()) {
     std::printf("  connection %-10s tension %14.6g N\n", s->name().c_str(),

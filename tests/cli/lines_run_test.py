@@ -106,6 +106,37 @@ def main():
             a, u = runs["arrow"]["tb"], runs["sparse_lu"]["tb"]
             diff = np.abs(u - a).max() / a.max()
             check("arrow and UMFPACK give the same tensions", diff < 1e-9, "%.2e relative" % diff)
+
+        # a rotational spring at the anchor (the chain given a bending stiffness): its moment
+        # is recorded at that end only, in N m, below k_r (k_r sin(angle)), and the run starts
+        # from the static moment
+        k_rot = 1.0e7
+        path = os.path.join(tmp, "clamped.yaml")
+        with open(path, "w") as f:
+            f.write(text.replace("ca_tangential: 0.0}", "ca_tangential: 0.0, ei: 1.0e5}").replace(
+                "end_a: {anchor: [853.87, 0, -320]}",
+                "end_a: {anchor: [853.87, 0, -320], rotational_stiffness: %g, "
+                "direction: [-1, 0, 0]}" % k_rot))
+        out = os.path.join(tmp, "clamped.h5")
+        r = run([fs, "run", path, "-o", out, "--quiet"])
+        check("the run with a rotational end spring", r.returncode == 0, r.stderr)
+        s = run([fs, "static", path, "--json"])
+        check("static --json with a rotational end spring", s.returncode == 0, s.stderr)
+        if r.returncode == 0 and s.returncode == 0:
+            with h5py.File(out, "r") as f:
+                g = f["cases/oc3-line-prescribed/lines/line1"]
+                has_a, has_b = "moment_a" in g, "moment_b" in g
+                check("moment_a recorded, no moment_b", has_a and not has_b, str(list(g.keys())))
+                if has_a:
+                    m = g["moment_a"][...]
+                    units = g["moment_a"].attrs.get("units")
+                    units = units.decode() if isinstance(units, bytes) else str(units)
+                    check("moment_a in N m", "N m" in units, units)
+                    check("moment_a within (0, k_r)", bool(np.all(m > 0) and np.all(m < k_rot)),
+                          "%.3g .. %.3g N m" % (m.min(), m.max()))
+                    m0 = json.loads(s.stdout)["lines"]["line1"].get("moment_a")
+                    check("static --json gives moment_a, the run's first sample",
+                          m0 is not None and abs(m[0] - m0) < 1e-6 * m0, "%s vs %s" % (m[0], m0))
     return TALLY.summary()
 
 

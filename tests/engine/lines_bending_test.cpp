@@ -92,6 +92,7 @@ struct Solved {
   double reference_mid;                      // the closed form at mid-span, m
   double horizontal_force;                   // the line's pull on the body along x, N
   double slope_a;                            // w'(0): -z' of the line's tangent at end a
+  double moment_a = 0;                       // the line's report of its end spring's moment, N m
   std::vector<double> x, w;                  // every node's span coordinate and deflection, m
 };
 
@@ -167,6 +168,9 @@ analysis: {type: static}
   }
   const int t0 = line.offset() + 5;  // z' of node 0
   out.slope_a = -res.q(t0) / std::hypot(res.q(line.offset() + 1), res.q(t0));
+  out.moment_a = line.end_moment_a(res.q).value_or(0.0);
+  EXPECT_EQ(line.end_moment_a(res.q).has_value(), k_rot > 0);
+  EXPECT_FALSE(line.end_moment_b(res.q).has_value());
   return out;
 }
 
@@ -236,6 +240,11 @@ struct SpringEndBeam {
     const Eigen::Vector4d cc = c();
     return cc(1) + cc(3) * std::sqrt(h / ei);
   }
+  /// EI w''(0): the beam's bending moment at the spring support, N m.
+  double moment_at_a() const {
+    const Eigen::Vector4d cc = c();
+    return ei * (cc(2) * h / ei - q / h);
+  }
 };
 
 TEST(LinesBending, SpringEndBeamHasItsLimits) {
@@ -271,8 +280,13 @@ TEST(LinesBending, RotationalEndSpringMatchesTheBeamWithASpringSupport) {
     const double slope = beam.slope_at_a();
     std::printf(
         "[lines-bend] rotational end spring %.3g N m/rad: slope at a %.6e (closed form %.6e, "
-        "pinned %.6e), shape error %.2e of the largest deflection %.5f m\n",
-        k_rot, s.slope_a, slope, pinned_slope, shape / w_max, w_max);
+        "pinned %.6e), shape error %.2e of the largest deflection %.5f m; moment %.6e N m "
+        "(closed form EI w''(0) %.6e)\n",
+        k_rot, s.slope_a, slope, pinned_slope, shape / w_max, w_max, s.moment_a,
+        beam.moment_at_a());
+    // the moment the output reports is the beam's at its support
+    EXPECT_NEAR(s.moment_a, std::abs(beam.moment_at_a()), 2e-3 * std::abs(beam.moment_at_a()))
+        << k_rot;
     EXPECT_LT(shape, 1e-3 * w_max) << k_rot;
     EXPECT_NEAR(s.slope_a, slope, 1e-3 * std::abs(pinned_slope)) << k_rot;
     // the spring really holds the end: its slope is well below the pinned beam's
