@@ -33,8 +33,8 @@ class Recorder {
   std::vector<std::vector<double>> line_a_, line_b_;  ///< per line, nt: end tensions
   /// per line, nt: the rotational end springs' moments (empty for an end without one), N m
   std::vector<std::vector<double>> moment_a_, moment_b_;
-  std::vector<std::vector<double>> node_t_;           ///< per line, nt x its output nodes: tensions
-  std::vector<std::vector<double>> shape_;  ///< per line, nt x 3 (N_E + 1): node positions
+  std::vector<std::vector<double>> node_t_;  ///< per line, nt x its output nodes: tensions
+  std::vector<std::vector<double>> shape_;   ///< per line, nt x 3 (N_E + 1): node positions
   std::optional<environment::WaveField> waves_;
   std::vector<double> elevation_;  ///< m, at (0, 0)
 };

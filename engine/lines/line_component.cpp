@@ -478,7 +478,7 @@ double LineComponent::tension_b(const core::VecX& q) const {
 }
 
 std::optional<double> LineComponent::end_moment(const LineEndTarget& e, int node,
-                                               const core::VecX& q) const {
+                                                const core::VecX& q) const {
   const double kr = e.rotational_stiffness_n_m_rad;
   if (!(kr > 0)) return std::nullopt;
   const int row = offset_ + 8 * node + 1;  // the node's tangent r'
