@@ -145,15 +145,21 @@ model::Line read_line(const YamlNode& item, const model::Case& c, const std::str
                              "line type " + seg.type + " with ei = 0");
   }
   if (auto list = item.find("attachments")) {
-    for (const auto& a : list->items("a list of {node, mass, weight_in_water}")) {
-      a.expect_map("an attachment {node, mass, weight_in_water}");
-      a.check_keys({"node", "mass", "weight_in_water"});
+    for (const auto& a : list->items("a list of {node, mass, weight_in_water, ...}")) {
+      a.expect_map("an attachment {node, mass, weight_in_water, added_mass, cd, area}");
+      a.check_keys({"node", "mass", "weight_in_water", "added_mass", "cd", "area"});
       model::NodeAttachment at;
       at.where = a.where();
       at.node = static_cast<int>(
           a.at("node", "a node index (0 = end_a)").as_integer(0, "node", total_elements));
       at.mass_kg = a.non_negative_or("mass", 0.0, "kg");
       at.weight_in_water_n = a.number_or("weight_in_water", 0.0, "N, down positive");
+      at.added_mass_kg = a.non_negative_or("added_mass", 0.0, "kg");
+      // the drag needs both its coefficient and its area: one alone is a mistake
+      if (a.find("cd") && !a.find("area")) a.at("area", "the projected area (m^2) that cd acts on");
+      if (a.find("area") && !a.find("cd")) a.at("cd", "the drag coefficient on the area");
+      at.cd = a.non_negative_or("cd", 0.0, "-");
+      at.area_m2 = a.non_negative_or("area", 0.0, "m^2");
       line.attachments.push_back(at);
     }
   }

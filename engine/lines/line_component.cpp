@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
+#include <tuple>
 
 #include "engine/bodies/kinematics.hpp"
 #include "engine/lines/rod_residual.hpp"
@@ -254,18 +255,29 @@ void LineComponent::assemble(const system::State& s, system::Assembly& out) cons
   // would make the relative residual ~1; measure force rows by T_ref, moment-like (tangent)
   // and constraint rows by T_ref L_e (the constraint row then reads as a strain).
   out.scale.segment(offset_, n_) += yardstick_;
-  // point masses and weights: m r_tt + w e_z on the node's position rows (internal minus
-  // external); the node's acceleration is that of its unknowns (end offsets included)
-  for (const NodeLoad& p : node_loads_) {
+  // point attachments (node_loads.hpp) on the node's position rows; the node's rates are
+  // those of its unknowns (end offsets included)
+  for (std::size_t k = 0; k < node_loads_.size(); ++k) {
+    const NodeLoad& p = node_loads_[k];
     const int row = offset_ + 8 * p.node;
-    core::Vec3 f(0.0, 0.0, p.weight_in_water_n);
-    if (!s.statics) f += p.mass_kg * core::Vec3(s.a(row), s.a(row + 2), s.a(row + 4));
-    out.add_residual(row, Eigen::Vector<double, 1>(f.x()));
-    out.add_residual(row + 2, Eigen::Vector<double, 1>(f.y()));
-    out.add_residual(row + 4, Eigen::Vector<double, 1>(f.z()));
+    Vec3 u_f = Vec3::Zero(), a_f = Vec3::Zero();
+    if (s.statics) {
+      if (!current_.empty()) u_f = current_.velocity(node_position(s.q, p.node).z());
+    } else if (node_fluid_.size() == node_loads_.size()) {
+      std::tie(u_f, a_f) = node_fluid_[k];
+    }
+    const Vec3 r_t = s.statics ? Vec3::Zero() : Vec3(s.v(row), s.v(row + 2), s.v(row + 4));
+    const Vec3 r_tt = s.statics ? Vec3::Zero() : Vec3(s.a(row), s.a(row + 2), s.a(row + 4));
+    const NodeLoadTerms t = node_load_terms(p, r_t, r_tt, u_f, a_f, s.statics);
+    for (int i = 0; i < 3; ++i)
+      out.add_residual(row + 2 * i, Eigen::Vector<double, 1>(t.residual(i)));
     if (!tangent || s.statics) continue;
     solve::BandMatrix& m = out.M.blocks[blk].band;
-    for (int i = 0; i < 3; ++i) m(8 * p.node + 2 * i, 8 * p.node + 2 * i) += p.mass_kg;
+    solve::BandMatrix& c = out.C.blocks[blk].band;
+    for (int i = 0; i < 3; ++i) {
+      m(8 * p.node + 2 * i, 8 * p.node + 2 * i) += t.mass_kg;
+      for (int j = 0; j < 3; ++j) c(8 * p.node + 2 * i, 8 * p.node + 2 * j) += t.damping(i, j);
+    }
   }
   assemble_end(end_a_, ref_a_, 0, k_a_, s, out);
   assemble_end(end_b_, ref_b_, elements(), k_b_, s, out);
@@ -339,6 +351,9 @@ void LineComponent::set_water(environment::CurrentProfile current,
 
 void LineComponent::store_gauss_positions(const core::VecX& q) {
   if (!has_water()) return;
+  node_load_at_.resize(node_loads_.size());
+  for (std::size_t k = 0; k < node_loads_.size(); ++k)
+    node_load_at_[k] = node_position(q, node_loads_[k].node);
   const core::VecX u = internal(q);
   gauss_at_.resize(static_cast<std::size_t>(elements()));
   for (int e = 0; e < elements(); ++e) {
@@ -432,20 +447,25 @@ void LineComponent::update_water(double t) {
   if (!has_water() || gauss_at_.size() != static_cast<std::size_t>(elements())) return;
   const double ramp = loads::ramp_factor(t, ramp_s_);
   const bool waves = waves_ && !waves_->calm() && ramp > 0.0;
+  // the fluid's velocity and acceleration at p: the current, and the ramped waves
+  auto fluid_at = [&](const Vec3& p, Vec3& vel, Vec3& acc) {
+    vel = current_.empty() ? Vec3::Zero() : current_.velocity(p.z());
+    acc = Vec3::Zero();
+    if (waves) {
+      const auto k = waves_->kinematics(p.x(), p.y(), p.z(), t);
+      vel += ramp * k.velocity;
+      acc = ramp * k.acceleration;
+    }
+  };
   fluid_.resize(static_cast<std::size_t>(elements()));
   for (std::size_t e = 0; e < fluid_.size(); ++e) {
     for (int g = 0; g < kGaussPoints; ++g) {
-      const Vec3& p = gauss_at_[e][g];
-      Vec3 vel = current_.empty() ? Vec3::Zero() : current_.velocity(p.z());
-      Vec3 acc = Vec3::Zero();
-      if (waves) {
-        const auto k = waves_->kinematics(p.x(), p.y(), p.z(), t);
-        vel += ramp * k.velocity;
-        acc = ramp * k.acceleration;
-      }
-      fluid_[e].velocity[g] = vel;
-      fluid_[e].acceleration[g] = acc;
+      fluid_at(gauss_at_[e][g], fluid_[e].velocity[g], fluid_[e].acceleration[g]);
     }
+  }
+  node_fluid_.resize(node_load_at_.size());
+  for (std::size_t k = 0; k < node_fluid_.size(); ++k) {
+    fluid_at(node_load_at_[k], node_fluid_[k].first, node_fluid_[k].second);
   }
 }
 
@@ -497,6 +517,13 @@ std::optional<double> LineComponent::end_moment_a(const core::VecX& q) const {
 
 std::optional<double> LineComponent::end_moment_b(const core::VecX& q) const {
   return end_moment(end_b_, elements(), q);
+}
+
+core::Vec3 LineComponent::force_a(const core::VecX& q, double t_s, double ramp,
+                                  bool statics) const {
+  const int a = offset_;
+  const Target t = target(end_a_, ref_a_, q, t_s, ramp, statics);
+  return k_a_ * (core::Vec3(q(a), q(a + 2), q(a + 4)) - t.r);
 }
 
 core::Vec3 LineComponent::force_b(const core::VecX& q, double t_s, double ramp,

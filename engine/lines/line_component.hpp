@@ -37,6 +37,7 @@
 #include "engine/environment/current_profile.hpp"
 #include "engine/environment/wave_kinematics.hpp"
 #include "engine/lines/line_statics.hpp"
+#include "engine/lines/node_loads.hpp"
 #include "engine/lines/rod_residual.hpp"
 #include "engine/model/model.hpp"
 #include "engine/system/assembly.hpp"
@@ -55,13 +56,6 @@ struct LineOutputs {
   bool shape = false;             ///< every node's position at each output step
   std::optional<double> mbl_a_n;  ///< MBL of the line type at end a (utilisation), N
   std::optional<double> mbl_b_n;  ///< MBL of the line type at end b, N
-};
-
-/// A point mass and a point weight (or buoyancy) at a node.
-struct NodeLoad {
-  int node = 0;
-  double mass_kg = 0.0;            ///< inertia in x, y, z
-  double weight_in_water_n = 0.0;  ///< down positive, N
 };
 
 /// Where one end of a line is held.
@@ -136,6 +130,9 @@ class LineComponent : public system::Component {
   /// when that end has no rotational spring.
   std::optional<double> end_moment_a(const core::VecX& q) const;
   std::optional<double> end_moment_b(const core::VecX& q) const;
+  /// The force the line applies on whatever end a is attached to (its end spring), global, N.
+  core::Vec3 force_a(const core::VecX& q, double t_s = 0.0, double ramp = 1.0,
+                     bool statics = true) const;
   /// The force the line applies on whatever end b is attached to (its end spring), global, N.
   core::Vec3 force_b(const core::VecX& q, double t_s = 0.0, double ramp = 1.0,
                      bool statics = true) const;
@@ -191,6 +188,8 @@ class LineComponent : public system::Component {
   double ramp_s_ = 0.0;
   std::vector<std::array<Vec3, kGaussPoints>> gauss_at_;  ///< per element, start of the step
   std::vector<FluidAtGauss> fluid_;                       ///< per element, this step
+  std::vector<Vec3> node_load_at_;  ///< per node load, its node's position at the step's start
+  std::vector<std::pair<Vec3, Vec3>> node_fluid_;  ///< per node load: u_f, a_f this step
   // the end predictor (predict / end_step): the step being taken, and per end the offset
   // r - r_t of its node at the residual time of the last two steps
   struct EndHistory {

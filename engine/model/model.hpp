@@ -224,6 +224,9 @@ struct NodeAttachment {
   int node = 0;                  ///< node index, 0 = end a
   double mass_kg = 0.0;          ///< dry mass (inertia), kg, >= 0
   double weight_in_water_n = 0;  ///< N, down positive (negative: a buoyancy module)
+  double added_mass_kg = 0.0;    ///< isotropic added mass, kg, >= 0
+  double cd = 0.0;               ///< drag coefficient on `area_m2` (-), >= 0
+  double area_m2 = 0.0;          ///< projected area for the drag, m^2, >= 0
   core::SourceLocation where;
 };
 

@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <map>
+#include <sstream>
 #include <stdexcept>
 
 #include "engine/bodies/added_mass_coupling.hpp"
@@ -178,8 +179,19 @@ int add_line(const model::Case& c, const model::Line& line,
   outputs.mbl_b_n = mbl(line.segments.back());
   comp->set_outputs(std::move(outputs));
   std::vector<lines::NodeLoad> node_loads;
-  for (const auto& a : line.attachments)
-    node_loads.push_back({a.node, a.mass_kg, a.weight_in_water_n});
+  for (const auto& a : line.attachments) {
+    // Archimedes: w = (m - rho V) g, so the displaced water's mass is m - w / g
+    const double displaced = a.mass_kg - a.weight_in_water_n / env.gravity_m_s2;
+    if (displaced < -1e-9 * std::max(a.mass_kg, 1.0)) {
+      std::ostringstream expected, found;
+      expected << "weight_in_water at most mass x g (" << a.mass_kg * env.gravity_m_s2 << " N)";
+      found << "weight_in_water " << a.weight_in_water_n << " N: more than it weighs in air";
+      throw core::InputError(a.where, expected.str(), found.str());
+    }
+    node_loads.push_back({a.node, a.mass_kg, a.weight_in_water_n, a.added_mass_kg,
+                          std::max(displaced, 0.0),
+                          0.5 * env.water_density_kg_m3 * a.cd * a.area_m2});
+  }
   comp->set_node_loads(std::move(node_loads));
   const int n = comp->unknowns();
   q0.conservativeResize(offset + n);

@@ -135,6 +135,17 @@ TEST(LinesSystemTangent, RotationalEndSpringsMatchFiniteDifferences) {
   check_tangents(with_rotational_springs(), "rotational end springs");
 }
 
+// A point attachment with added mass and drag at an inner node (its inertia in M, its drag
+// against the node's velocity in C).
+TEST(LinesSystemTangent, AttachmentHydrodynamicsMatchFiniteDifferences) {
+  std::string text = kLineOnBody;
+  const std::string at = "    segments: [{type: chain, length: 300, elements: 4}]\n";
+  text.replace(text.find(at), at.size(),
+               at + "    attachments: [{node: 2, mass: 500, weight_in_water: 2000, added_mass: "
+                    "300, cd: 1.1, area: 0.8}]\n");
+  check_tangents(text, "attachment hydrodynamics");
+}
+
 // A partial refresh of the tangent (Assembly::reset_blocks, used by the time stepper when only
 // some lines converge slowly): the marked line's band and couplings are those of a whole
 // evaluation at the new state; the bodies' block (to which the body, its hull loads and both
