@@ -137,6 +137,18 @@ int add_line(const model::Case& c, const model::Line& line,
     }
     lines::LineSegmentSpec spec;
     spec.rod = lines::rod_properties(*type, env.water_density_kg_m3, env.gravity_m_s2);
+    if (!(spec.rod.wet_weight_n_m > 0)) {
+      // the statics start is the elastic catenary, which needs every segment to sink
+      core::SourceLocation at = seg.where;
+      if (at.file.empty()) at.file = c.source_file;
+      std::ostringstream found;
+      found << "line type " << seg.type << " weighing " << spec.rod.wet_weight_n_m
+            << " N/m in water";
+      throw core::InputError(at,
+                             "a segment that sinks (weight in water > 0: buoyant and neutral "
+                             "segments, as in a lazy-wave riser, are not supported yet)",
+                             found.str());
+    }
     spec.length_m = seg.length_m;
     spec.elements = seg.elements;
     segments.push_back(spec);
