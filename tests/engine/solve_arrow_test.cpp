@@ -23,10 +23,12 @@ using floatsweep::core::VecX;
 using floatsweep::engine::solve::ArrowBlockShape;
 using floatsweep::engine::solve::ArrowMatrix;
 using floatsweep::engine::solve::ArrowSolver;
+using floatsweep::engine::solve::band_solve_aids;
 using floatsweep::engine::solve::banded_lu_factor;
 using floatsweep::engine::solve::banded_lu_solve;
 using floatsweep::engine::solve::banded_lu_solve_many;
 using floatsweep::engine::solve::BandMatrix;
+using floatsweep::engine::solve::BandSolveAids;
 using floatsweep::engine::solve::to_sparse;
 using floatsweep::engine::solve::UmfpackSolver;
 
@@ -653,6 +655,93 @@ TEST(SolveArrowSolver, RefactorBlocksReportsASingularMarkedBlock) {
   ArrowSolver other;
   ASSERT_FALSE(other.factor(random_arrow(6, three_lines(), rng, false), none).has_value());
   EXPECT_FALSE(other.refactor_blocks(a, {1, 0, 1}).has_value());
+}
+
+// The solve with the aids (the blocked copies of the factors, the inverse diagonal, U's used
+// bandwidth) against the plain solve and Eigen's dense LU, over shapes of every block count,
+// bands wider than the matrix, pivoting, leading zeros (`first`) and zero entries. One aids
+// object for all the shapes: nothing of an earlier factorisation may leak into a later one.
+TEST(SolveArrowBand, SolveAidsMatchPlainSolveAndDenseLu) {
+  std::mt19937 rng(12);
+  struct Shape {
+    int n, kl, ku;
+  };
+  std::vector<Shape> shapes;
+  for (int kl = 0; kl <= 20; ++kl) {
+    for (int ku = 0; ku <= 20; ++ku) {
+      shapes.push_back({1 + static_cast<int>(rng() % 9), kl, ku});  // n below the block widths
+      shapes.push_back({10 + static_cast<int>(rng() % 191), kl, ku});
+    }
+  }
+  for (int n = 1; n <= 200; ++n) shapes.push_back({n, 14, 14});  // every n modulo 4
+  for (int n = 1; n <= 40; ++n) shapes.push_back({n, 3, 5});
+  shapes.push_back({120, 30, 2});  // wider than the registers: the plain loops
+  shapes.push_back({120, 2, 30});
+
+  BandSolveAids aids;
+  int blocked_lower = 0, blocked_upper = 0, swaps = 0;
+  for (const Shape& s : shapes) {
+    BandMatrix a, lu;
+    std::vector<int> pivots;
+    Eigen::PartialPivLU<MatX> ref;
+    // Random bands without diagonal dominance pivot a lot, but a long narrow one is often
+    // ill-conditioned or numerically singular (a triangular one exponentially in n): then draw
+    // another with a larger diagonal. The inverse diagonal of the aids rounds otherwise than
+    // the division of the plain solve, which the condition number amplifies (to 1e-13 at an
+    // rcond of 1e-8).
+    bool conditioned = false;
+    for (int attempt = 0; attempt < 20 && !conditioned; ++attempt) {
+      a = random_band(s.n, s.kl, s.ku, rng);
+      const double shift = (s.kl == 0 || s.ku == 0 ? 2.0 : 0.0) + 0.25 * attempt;
+      for (int j = 0; j < s.n; ++j) a(j, j) += a(j, j) > 0.0 ? shift : -shift;
+      lu = a;
+      if (banded_lu_factor(lu, pivots).has_value()) continue;
+      ref.compute(a.to_dense());
+      conditioned = ref.rcond() > 1e-6;
+    }
+    ASSERT_TRUE(conditioned) << "n " << s.n << " kl " << s.kl << " ku " << s.ku;
+    band_solve_aids(lu, pivots, aids);
+    blocked_lower += aids.lower_blocks > 0;
+    blocked_upper += aids.upper_blocks > 0;
+    swaps += interchanges(pivots);
+    // The same aids with the plain loops: the same arithmetic as the blocked passes.
+    BandSolveAids unblocked = aids;
+    unblocked.lower_blocks = unblocked.upper_blocks = 0;
+
+    for (int kind = 0; kind < 3; ++kind) {
+      // full; leading zeros and scattered exact zeros; a unit vector from its row on
+      const int first = kind == 0 ? 0 : static_cast<int>(rng() % static_cast<unsigned>(s.n));
+      VecX b = random_vector(s.n, rng);
+      for (int i = 0; i < s.n; ++i) {
+        if (i < first || (kind == 1 && i % 5 == 2) || (kind == 2 && i != first)) b(i) = 0.0;
+      }
+      if (kind == 2) b(first) = 1.0;
+      VecX plain = b, loops = b, blocked = b, from_zero = b;
+      banded_lu_solve(lu, pivots, plain.data(), first);
+      banded_lu_solve(lu, pivots, loops.data(), first, &unblocked);
+      banded_lu_solve(lu, pivots, blocked.data(), first, &aids);
+      banded_lu_solve(lu, pivots, from_zero.data(), 0, &aids);
+      const VecX x_ref = ref.solve(b);
+      const double scale = x_ref.cwiseAbs().maxCoeff();
+      // (in practice equal: the same operations in the same order)
+      EXPECT_LE((blocked - loops).cwiseAbs().maxCoeff(), 1e-13 * scale)
+          << "n " << s.n << " kl " << s.kl << " ku " << s.ku << " first " << first;
+      EXPECT_LE((blocked - plain).cwiseAbs().maxCoeff(), 1e-13 * scale)
+          << "n " << s.n << " kl " << s.kl << " ku " << s.ku << " first " << first;
+      // Forward error bounded by the condition number.
+      EXPECT_LE((blocked - x_ref).cwiseAbs().maxCoeff(), 1e-13 / ref.rcond() * scale)
+          << "n " << s.n << " kl " << s.kl << " ku " << s.ku << " first " << first;
+      // Skipping the leading zeros changes nothing, not even the rounding.
+      for (int i = 0; i < s.n; ++i) ASSERT_EQ(blocked(i), from_zero(i)) << "n " << s.n;
+    }
+  }
+  // Both blocked passes and the plain fallbacks ran, with pivoting.
+  const int count = static_cast<int>(shapes.size());
+  EXPECT_GT(blocked_lower, count - 100);
+  EXPECT_LT(blocked_lower, count);
+  EXPECT_GT(blocked_upper, count - 100);
+  EXPECT_LT(blocked_upper, count);
+  EXPECT_GT(swaps, 40000);
 }
 
 }  // namespace
