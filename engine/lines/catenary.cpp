@@ -23,10 +23,20 @@ struct SegmentSpan {
   double x = 0, z = 0, dx_dh = 0, dx_dv = 0, dz_dh = 0, dz_dv = 0, grounded = 0;
 };
 
+// (f(a) - f(b)) / (a - b), f' at the midpoint where the two are within round-off of each
+// other (a segment of little or no weight in water: a - b = w l / H).
+template <typename F, typename Fp>
+double divided(double a, double b, F f, Fp f_prime) {
+  if (std::abs(a - b) <= 1e-6 * (1 + std::abs(a) + std::abs(b))) return f_prime(0.5 * (a + b));
+  return (f(a) - f(b)) / (a - b);
+}
+
 SegmentSpan segment_span(double h, double v_top, const CatenarySegment& seg, bool contact) {
   const double w = seg.wet_weight_n_m, ea = seg.ea_n, l = seg.length_m;
   const double v_bot = v_top - w * l;
   SegmentSpan s;
+  // a buoyant or neutral segment never rests on the floor
+  contact = contact && w > 0;
   if (contact && v_top <= 0) {  // all on the floor
     s.x = l * (1 + h / ea);
     s.dx_dh = l / ea;
@@ -44,13 +54,38 @@ SegmentSpan segment_span(double h, double v_top, const CatenarySegment& seg, boo
     return s;
   }
   const double b = v_bot / h, sb = std::sqrt(1 + b * b);
-  s.x = h / w * (std::asinh(a) - std::asinh(b)) + h * l / ea;
+  // H/w [F(a) - F(b)] = (l / H) H [F(a) - F(b)] / (a - b), since a - b = w l / H: divided
+  // differences, exact for any w (buoyant, neutral or sinking)
+  const double r = l / h;
+  auto root = [](double t) { return std::sqrt(1 + t * t); };
+  s.x =
+      l * divided(
+              a, b, [](double t) { return std::asinh(t); }, [&](double t) { return 1 / root(t); }) +
+      h * l / ea;
   // H/w (sa - sb) = l (a + b) / (sa + sb): no cancellation on a near-taut line
   s.z = l * (a + b) / (sa + sb) + (v_bot * l + w * l * l / 2) / ea;
-  s.dx_dh = ((std::asinh(a) - a / sa) - (std::asinh(b) - b / sb)) / w + l / ea;
-  s.dx_dv = s.dz_dh = (1 / sa - 1 / sb) / w;
-  s.dz_dv = (a / sa - b / sb) / w + l / ea;
+  s.dx_dh = r * divided(
+                    a, b, [&](double t) { return std::asinh(t) - t / root(t); },
+                    [&](double t) { return t * t / (root(t) * root(t) * root(t)); }) +
+            l / ea;
+  s.dx_dv = s.dz_dh = r * divided(
+                              a, b, [&](double t) { return 1 / root(t); },
+                              [&](double t) { return -t / (root(t) * root(t) * root(t)); });
+  s.dz_dv = r * divided(
+                    a, b, [&](double t) { return t / root(t); },
+                    [&](double t) { return 1 / (root(t) * root(t) * root(t)); }) +
+            l / ea;
   return s;
+}
+
+// Only the segments below the first buoyant or neutral one (from the anchor) can rest on the
+// floor: above it the line has left the floor (a lazy wave's sag bend is not a touchdown).
+bool contact_allowed(const CatenaryProblem& p, std::size_t i) {
+  if (!p.seabed_contact) return false;
+  for (std::size_t j = 0; j <= i; ++j) {
+    if (!(p.segments[j].wet_weight_n_m > 0)) return false;
+  }
+  return true;
 }
 
 struct Spans {
@@ -62,7 +97,8 @@ Spans spans(const CatenaryProblem& p, double h, double v) {
   double v_top = v;
   for (int i = static_cast<int>(p.segments.size()) - 1; i >= 0; --i) {
     const auto& seg = p.segments[i];
-    const SegmentSpan s = segment_span(h, v_top, seg, p.seabed_contact);
+    const SegmentSpan s =
+        segment_span(h, v_top, seg, contact_allowed(p, static_cast<std::size_t>(i)));
     t.x += s.x;
     t.z += s.z;
     t.dx_dh += s.dx_dh;
@@ -90,10 +126,14 @@ double total_weight(const CatenaryProblem& p) {
 void validate(const CatenaryProblem& p) {
   const std::string who = "catenary of line " + p.name + ": ";
   if (p.segments.empty()) throw std::invalid_argument(who + "no segments");
+  double weight = 0;
+  for (const auto& s : p.segments) weight += s.wet_weight_n_m * s.length_m;
+  if (!(weight > 0))
+    throw std::invalid_argument(who + "the line must weigh more than its buoyancy in all");
   for (const auto& s : p.segments) {
     if (!(s.length_m > 0)) throw std::invalid_argument(who + "segment length must be > 0");
-    if (!(s.wet_weight_n_m > 0))
-      throw std::invalid_argument(who + "wet weight must be > 0 (buoyant segments unsupported)");
+    if (!std::isfinite(s.wet_weight_n_m))
+      throw std::invalid_argument(who + "wet weight must be finite");
     if (!(s.ea_n > 0)) throw std::invalid_argument(who + "EA must be > 0");
   }
   if (!(p.horizontal_span_m >= 0) || !std::isfinite(p.vertical_span_m))
@@ -214,7 +254,7 @@ CatenaryPoint catenary_point(const CatenaryProblem& problem, const CatenarySolut
     seg.length_m = part;
     const double v_top = v_bot + seg.wet_weight_n_m * part;
     if (part > 0) {
-      const SegmentSpan s = segment_span(h, v_top, seg, problem.seabed_contact);
+      const SegmentSpan s = segment_span(h, v_top, seg, contact_allowed(problem, i));
       pt.x_m += s.x;
       pt.z_m += s.z;
     }
@@ -223,7 +263,7 @@ CatenaryPoint catenary_point(const CatenaryProblem& problem, const CatenarySolut
     if (s_left <= 0 || last) {
       const double ea = problem.segments[i].ea_n;
       pt.ea_n = ea;
-      if (problem.seabed_contact && v_top <= 0) {
+      if (contact_allowed(problem, i) && v_top <= 0) {
         pt.tension_n = h;
         pt.dx_ds = 1 + h / ea;
         pt.dz_ds = 0;

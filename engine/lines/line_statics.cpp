@@ -232,9 +232,6 @@ VecX catenary_start(const LineStaticsProblem& p, double load_factor, double* ref
   cp.seabed_contact = p.seabed.enabled && lower.z() <= -p.seabed.depth_m + kOnFloorTolerance;
   for (std::size_t k = 0; k < p.segments.size(); ++k) {
     const auto& seg = p.segments[reversed ? p.segments.size() - 1 - k : k];
-    if (!(seg.rod.wet_weight_n_m > 0))
-      throw std::invalid_argument("line " + p.name +
-                                  ": statics start needs a positive wet weight in every segment");
     cp.segments.push_back({seg.length_m, seg.rod.wet_weight_n_m * load_factor, seg.rod.ea_n});
   }
   CatenarySolution sol;

@@ -127,6 +127,7 @@ int add_line(const model::Case& c, const model::Line& line,
              const std::shared_ptr<const environment::WaveField>& water) {
   const auto& env = c.environment;
   std::vector<lines::LineSegmentSpec> segments;
+  double line_weight = 0.0;  // N, in water
   for (const auto& seg : line.segments) {
     const auto type = std::find_if(c.line_types.begin(), c.line_types.end(),
                                    [&](const auto& t) { return t.name == seg.type; });
@@ -137,21 +138,19 @@ int add_line(const model::Case& c, const model::Line& line,
     }
     lines::LineSegmentSpec spec;
     spec.rod = lines::rod_properties(*type, env.water_density_kg_m3, env.gravity_m_s2);
-    if (!(spec.rod.wet_weight_n_m > 0)) {
-      // the statics start is the elastic catenary, which needs every segment to sink
-      core::SourceLocation at = seg.where;
-      if (at.file.empty()) at.file = c.source_file;
-      std::ostringstream found;
-      found << "line type " << seg.type << " weighing " << spec.rod.wet_weight_n_m
-            << " N/m in water";
-      throw core::InputError(at,
-                             "a segment that sinks (weight in water > 0: buoyant and neutral "
-                             "segments, as in a lazy-wave riser, are not supported yet)",
-                             found.str());
-    }
     spec.length_m = seg.length_m;
     spec.elements = seg.elements;
     segments.push_back(spec);
+    line_weight += spec.rod.wet_weight_n_m * spec.length_m;
+  }
+  if (!(line_weight > 0)) {
+    // buoyant segments are fine (a lazy wave), a line that floats as a whole is not: its
+    // catenary start (and a mooring) needs a net weight in water
+    core::SourceLocation at = line.where;
+    if (at.file.empty()) at.file = c.source_file;
+    std::ostringstream found;
+    found << "segments weighing " << line_weight << " N in water in all";
+    throw core::InputError(at, "a line that weighs more than its buoyancy", found.str());
   }
   lines::SeabedContact floor;
   floor.depth_m = env.water_depth_m;

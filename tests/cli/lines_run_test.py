@@ -9,7 +9,9 @@ a cos(2 pi t / T) times the ramp 1/2 (1 - cos(pi t / t_ramp)) (an independent ev
 the case's own numbers) and its anchor stays put; node tensions at the ends equal the end
 tensions; utilisation is tension / MBL; the shape has no statistics; `static --json` gives
 the tension the run starts from; the same run with `newton: {solver: sparse_lu}` (SuiteSparse
-UMFPACK instead of the arrow solver) gives the same tensions.
+UMFPACK instead of the arrow solver) gives the same tensions; a rotational end spring's moment
+is recorded; the lazy-wave example (campaigns/examples/lazy-wave-riser.yaml) runs and starts
+from a wave-shaped line.
 """
 
 import json
@@ -137,6 +139,26 @@ def main():
                     m0 = json.loads(s.stdout)["lines"]["line1"].get("moment_a")
                     check("static --json gives moment_a, the run's first sample",
                           m0 is not None and abs(m[0] - m0) < 1e-6 * m0, "%s vs %s" % (m[0], m0))
+
+        # the lazy-wave example: a buoyant segment between two heavy ones. Its static shape
+        # (the run's first sample) is a wave: past the touchdown the floats lift a hog bend
+        # above the sag bend, which stays off the floor (the engine's tests check the shape
+        # against the string's equations)
+        lazy = os.path.join(ROOT, "campaigns", "examples", "lazy-wave-riser.yaml")
+        out = os.path.join(tmp, "lazy.h5")
+        r = run([fs, "run", lazy, "-o", out, "--quiet"])
+        check("the lazy-wave example runs", r.returncode == 0, r.stderr)
+        if r.returncode == 0:
+            with h5py.File(out, "r") as f:
+                c = f["cases/lazy-wave-riser"]
+                status = c.attrs["status"]
+                status = status.decode() if isinstance(status, bytes) else str(status)
+                shape = c["lines/riser/shape"][0].reshape(-1, 3)
+            check("lazy wave: status done", status == "done", status)
+            z = shape[:, 2] + 300.0  # height above the floor, nodes 0 (anchor) .. 80 (top)
+            hog, sag = z[35:51].max(), z[51:].min()
+            check("lazy wave: a hog bend above the sag bend, the sag bend off the floor",
+                  hog > sag + 5.0 and sag > 1.0, "hog %.1f m, sag %.1f m" % (hog, sag))
     return TALLY.summary()
 
 

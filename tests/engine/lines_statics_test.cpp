@@ -4,8 +4,10 @@
 // no code and no method with engine/lines/catenary.cpp (Newton on (H, V)).
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -343,6 +345,157 @@ TEST(LinesStatics, TwoSegmentChainPolyesterAgreesWithTheCatenary) {
   // the tension along the line: continuous through the junction, H on the floor
   EXPECT_LT(rel(r.node_tension_n[8], std::hypot(ref.h, ref.v - 60 * 800.0)), 1e-3);
   EXPECT_LT(rel(r.node_tension_n[1], ref.h), 1e-3);
+}
+
+// The catenary problem of segments between a lower and an upper end (their vertical plane).
+ln::CatenaryProblem plane_problem(const std::string& name, const std::vector<RefSegment>& segs,
+                                  const ln::Vec3& lower, const ln::Vec3& upper, bool contact) {
+  ln::CatenaryProblem cp;
+  cp.name = name;
+  cp.horizontal_span_m = std::hypot(upper.x() - lower.x(), upper.y() - lower.y());
+  cp.vertical_span_m = upper.z() - lower.z();
+  cp.seabed_contact = contact;
+  for (const auto& g : segs) cp.segments.push_back({g.length, g.w, g.ea});
+  return cp;
+}
+
+// The extensible string in its plane, independent of the closed forms: dV/ds = w(s),
+// dx/ds = (H/T)(1 + T/EA), dz/ds = (V/T)(1 + T/EA), T = sqrt(H^2 + V^2), by RK4 (V is linear
+// within a step, so k3 = k2) on a 0.01 m grid of arc length that holds the segment ends
+// (w jumps there), from (s0, x0, z = 0) with vertical force v0 to the end of the line.
+// each(s, x, z) after every step.
+std::array<double, 2> string_ode(const std::vector<RefSegment>& segs, double h, double s0,
+                                 double x0, double v0,
+                                 const std::function<void(double, double, double)>& each) {
+  auto at = [&](double s) {
+    double end = 0;
+    for (const auto& g : segs) {
+      end += g.length;
+      if (s < end) return g;
+    }
+    return segs.back();
+  };
+  double total = 0;
+  for (const auto& g : segs) total += g.length;
+  const double grid = 0.01;
+  double x = x0, z = 0, v = v0, s = s0;
+  while (s < total - 0.5 * grid) {
+    const double ds = std::ceil((s + 1e-9) / grid) * grid - s;
+    const RefSegment g = at(s + 0.5 * ds);
+    auto rates = [&](double vv) {
+      const double t = std::hypot(h, vv);
+      return std::array<double, 2>{h / t * (1 + t / g.ea), vv / t * (1 + t / g.ea)};
+    };
+    const auto k1 = rates(v), k2 = rates(v + 0.5 * ds * g.w), k4 = rates(v + ds * g.w);
+    x += ds / 6 * (k1[0] + 4 * k2[0] + k4[0]);
+    z += ds / 6 * (k1[1] + 4 * k2[1] + k4[1]);
+    v += ds * g.w;
+    s += ds;
+    each(s, x, z);
+  }
+  return {x, z};
+}
+
+// A buoyant segment between two heavy ones (a steep wave; w < 0 in the middle), ends in
+// mid-water. The string's ODE from the anchor, where the vertical force is V - W, must reach
+// the fairlead from the engine's catenary forces; the rod FE must find the same forces and
+// pass through the ODE's points.
+TEST(LinesStatics, BuoyantMidSegmentAgreesWithTheStringOde) {
+  const double ea = 5e9;
+  const std::vector<RefSegment> segs = {{300, 800, ea}, {150, -1500, ea}, {300, 800, ea}};
+  const ln::Vec3 anchor(0, 0, -300), top(500, 0, -20);
+  const ln::CatenaryProblem cp = plane_problem("steep-wave", segs, anchor, top, false);
+  const ln::CatenarySolution sol = ln::solve_catenary(cp);
+  std::vector<std::array<double, 3>> profile = {{0, 0, 0}};  // s, x, z every metre
+  const auto end = string_ode(segs, sol.h_n, 0, 0, sol.v_n - ref_weight(segs),
+                              [&](double s, double x, double z) {
+                                if (std::abs(s - std::round(s)) < 1e-6)
+                                  profile.push_back({s, x, z});
+                              });
+  std::printf(
+      "[statics] steep wave (buoyant middle): catenary H %.1f V %.1f N; the ODE ends %.2e m, "
+      "%.2e m from the fairlead\n",
+      sol.h_n, sol.v_n, end[0] - cp.horizontal_span_m, end[1] - cp.vertical_span_m);
+  ASSERT_EQ(profile.size(), 751u);
+  EXPECT_NEAR(end[0], cp.horizontal_span_m, 1e-6 * 750);
+  EXPECT_NEAR(end[1], cp.vertical_span_m, 1e-6 * 750);
+  // the arch: the buoyant part rises above its ends' chord (the line is not a plain sag)
+  double zmax_mid = -1e9;
+  for (const auto& p : profile)
+    if (p[0] > 300 && p[0] < 450) zmax_mid = std::max(zmax_mid, p[2]);
+  EXPECT_GT(zmax_mid, profile[300][2] + 5.0);
+
+  ln::LineStaticsProblem p;
+  p.name = "steep-wave";
+  p.segments = {
+      {rod(800, ea, 0.3), 300, 20}, {rod(-1500, ea, 0.8), 150, 10}, {rod(800, ea, 0.3), 300, 20}};
+  p.end_a_m = anchor;
+  p.end_b_m = top;
+  p.seabed = oc3_floor();
+  p.seabed.depth_m = 1000;
+  const auto r = ln::solve_line_statics(p);
+  const Fairlead f = fairlead(r);
+  double worst = 0;
+  for (std::size_t n = 0; n < r.nodes_m.size(); ++n) {
+    const auto& q = profile[static_cast<std::size_t>(std::lround(r.node_s_m[n]))];
+    worst = std::max(worst, std::hypot(r.nodes_m[n].x() - anchor.x() - q[1],
+                                       r.nodes_m[n].z() - anchor.z() - q[2]));
+  }
+  std::printf(
+      "[statics] steep wave, 50 elements: H %.1f (catenary %.1f) V %.1f (%.1f) N; nodes within "
+      "%.3f m of the ODE\n",
+      f.h, sol.h_n, f.v, sol.v_n, worst);
+  EXPECT_LT(rel(f.h, sol.h_n), 1e-3);
+  EXPECT_LT(rel(f.v, sol.v_n), 1e-3);
+  EXPECT_LT(worst, 0.05);
+}
+
+// A lazy wave: the heavy lower part rests on the floor from the anchor, the buoyant part
+// arches, the upper part hangs from the top. From the catenary's touchdown (V = 0 there, the
+// grounded part straight at tension H) the string's ODE must reach the top; the rod FE on
+// its elastic floor must find the same forces.
+TEST(LinesStatics, LazyWaveAgreesWithTheStringOde) {
+  const double ea = 5e9, depth = 300;
+  const std::vector<RefSegment> segs = {{350, 800, ea}, {150, -1500, ea}, {300, 800, ea}};
+  const ln::Vec3 anchor(-600, 0, -depth), top(0, 0, -10);
+  const ln::CatenaryProblem cp = plane_problem("lazy-wave", segs, anchor, top, true);
+  const ln::CatenarySolution sol = ln::solve_catenary(cp);
+  ASSERT_GT(sol.grounded_length_m, 10.0);
+  ASSERT_LT(sol.grounded_length_m, 350.0);
+  const double lg = sol.grounded_length_m;
+  double z_hog = -1e9, z_sag = 1e9;
+  const auto end =
+      string_ode(segs, sol.h_n, lg, lg * (1 + sol.h_n / ea), 0.0, [&](double s, double, double z) {
+        if (s > 350 && s < 500) z_hog = std::max(z_hog, z);
+        if (s > 500) z_sag = std::min(z_sag, z);
+      });
+  std::printf(
+      "[statics] lazy wave: catenary H %.1f V %.1f N, grounded %.2f m; the ODE ends %.2e m, "
+      "%.2e m from the top; hog bend %.2f m, sag bend %.2f m above the floor\n",
+      sol.h_n, sol.v_n, lg, end[0] - cp.horizontal_span_m, end[1] - cp.vertical_span_m, z_hog,
+      z_sag);
+  EXPECT_NEAR(end[0], cp.horizontal_span_m, 1e-5 * 800);
+  EXPECT_NEAR(end[1], cp.vertical_span_m, 1e-5 * 800);
+  EXPECT_GT(z_hog, z_sag + 5.0);  // a wave: the hog bend above the sag bend
+  EXPECT_GT(z_sag, 0.0);          // and the sag bend off the floor
+
+  ln::LineStaticsProblem p;
+  p.name = "lazy-wave";
+  p.segments = {
+      {rod(800, ea, 0.3), 350, 35}, {rod(-1500, ea, 0.8), 150, 15}, {rod(800, ea, 0.3), 300, 30}};
+  p.end_a_m = anchor;
+  p.end_b_m = top;
+  p.seabed = oc3_floor();
+  p.seabed.depth_m = depth;
+  const auto r = ln::solve_line_statics(p);
+  const Fairlead f = fairlead(r);
+  std::printf(
+      "[statics] lazy wave, 80 elements: H %.1f (catenary %.1f) V %.1f (%.1f) N, grounded "
+      "%.2f (%.2f) m\n",
+      f.h, sol.h_n, f.v, sol.v_n, r.grounded_length_m, lg);
+  EXPECT_LT(rel(f.h, sol.h_n), 2e-3);
+  EXPECT_LT(rel(f.v, sol.v_n), 1e-3);
+  EXPECT_NEAR(r.grounded_length_m, lg, 5.0);
 }
 
 TEST(LinesStatics, EndsSwappedAndRotatedGiveTheSameForces) {

@@ -1,6 +1,6 @@
-# expect: a segment that sinks
-# at: 16
-# a buoyant segment (lazy-wave floats): the catenary start of statics needs w > 0
+# expect: a line that weighs more than its buoyancy
+# at: 11
+# a line whose buoyant segment outweighs the rest: it would float away
 floatsweep: 1
 name: bad-input
 environment: {water_depth: 300}
@@ -12,7 +12,7 @@ lines:
     end_a: {anchor: [-600, 0, -300]}
     end_b: {anchor: [0, 0, -10]}
     segments:
-      - {type: pipe, length: 350, elements: 20}
-      - {type: buoyant, length: 150, elements: 10}
-      - {type: pipe, length: 300, elements: 20}
+      - {type: pipe, length: 200, elements: 20}
+      - {type: buoyant, length: 400, elements: 10}
+      - {type: pipe, length: 200, elements: 20}
 analysis: {type: static}
