@@ -108,26 +108,36 @@ void HydroSetComponent::assemble(const system::State& s, system::Assembly& out) 
     nu.segment<6>(static_cast<Eigen::Index>(6 * i)) = map.J * s.v.segment<6>(o);
     nudot.segment<6>(static_cast<Eigen::Index>(6 * i)) = map.J * s.a.segment<6>(o) + map.jdot_qdot;
   }
-  // Body-axes force that the residual carries: inertia and memory minus the wave loads.
-  Eigen::VectorXd f = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(6 * nb));
+  // Body-axes forces that the residual carries: inertia and memory minus the wave loads,
+  // each its own term of the convergence yardstick (Assembly::scale sums |each force|: the
+  // added inertia and the wave force nearly cancel in a body that follows the waves)
+  const auto size = static_cast<Eigen::Index>(6 * nb);
+  Eigen::VectorXd f_wave = Eigen::VectorXd::Zero(size), f_inertia = Eigen::VectorXd::Zero(size),
+                  f_memory = Eigen::VectorXd::Zero(size);
   if (waves_) {
     if (s.statics) {
-      f -= waves_->mean();
+      f_wave = -waves_->mean();
     } else {
       if (s.t_s != cached_t_) {
         waves_->evaluate(s.t_s, cached_first_, cached_second_);
         cached_t_ = s.t_s;
       }
-      f -= s.ramp * cached_first_ + waves_->mean() + s.ramp * (cached_second_ - waves_->mean());
+      f_wave =
+          -(s.ramp * cached_first_ + waves_->mean() + s.ramp * (cached_second_ - waves_->mean()));
     }
   }
   if (!s.statics) {
-    f += a_inf_ * nudot;
-    if (memory_) f += memory_->force(nu);
+    f_inertia = a_inf_ * nudot;
+    if (memory_) f_memory = memory_->force(nu);
   }
   for (std::size_t i = 0; i < nb; ++i) {
-    out.add_residual(links_[i].offset,
-                     j[i].transpose() * f.segment<6>(static_cast<Eigen::Index>(6 * i)));
+    const auto k = static_cast<Eigen::Index>(6 * i);
+    const core::Vec6 rw = j[i].transpose() * f_wave.segment<6>(k);
+    const core::Vec6 ri = j[i].transpose() * f_inertia.segment<6>(k);
+    const core::Vec6 rm = j[i].transpose() * f_memory.segment<6>(k);
+    const int o = links_[i].offset;
+    out.residual.segment<6>(o) += rw + ri + rm;
+    out.scale.segment<6>(o) += rw.cwiseAbs() + ri.cwiseAbs() + rm.cwiseAbs();
   }
   if (!out.body_tangent() || s.statics) return;
   for (std::size_t a = 0; a < nb; ++a) {

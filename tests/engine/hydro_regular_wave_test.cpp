@@ -178,6 +178,38 @@ TEST(RegularWaves, Oc3SparTurnedWithTheWavesRespondsTheSame) {
   EXPECT_LT(stat(b, "bodies/spar/surge").std, 1e-6 * stat(a, "bodies/spar/surge").std);
 }
 
+// The convergence yardstick of a body's rows sums the size of each force that meets there
+// (theory.md section 5). A spar accelerating with the wave so that its inertia, rigid and
+// added, balances the wave force in surge has a residual near zero there; its yardstick must
+// still count the wave force and the added inertia each: about 2 |F_wave|, not the
+// |A_inf a - F_wave| of their sum (about |F_wave| m / (m + A_inf)).
+TEST(RegularWaves, YardstickCountsTheWaveForceAndTheAddedInertiaApart) {
+  if (!have(kData + "/oc3_hywind_spar/spar")) GTEST_SKIP() << "shared data not found at " << kData;
+  const auto c = fs::testing::case_from_yaml(spar_case(10.0, 0.1));
+  const auto library = fs::scheduler::load_hydro(c);
+  auto sys = fs::engine::system::build_system(c, library);
+  const int n = sys.size();
+  const fs::core::VecX q = sys.initial_q(), zero = fs::core::VecX::Zero(n);
+  const double t = 400.0;  // past the ramp: the full wave force
+  sys.start(t, q, zero);
+  fs::engine::system::Assembly at_rest = sys.make_assembly();
+  at_rest.reset(true);
+  sys.assemble({q, zero, zero, t, 1.0, false}, at_rest);
+  const double wave = -at_rest.residual(0);  // surge: only the wave pushes a body at rest
+  ASSERT_GT(std::abs(wave), 1e4);
+  fs::core::VecX a = zero;
+  a(0) = wave / at_rest.M.body(0, 0);  // (m + A_inf,11) a = F_wave
+  fs::engine::system::Assembly moving = sys.make_assembly();
+  moving.reset(false);
+  sys.assemble({q, zero, a, t, 1.0, false}, moving);
+  std::printf(
+      "[regular] spar in surge: wave force %.1f N, residual %.3g N with the balancing "
+      "acceleration, yardstick %.1f N\n",
+      wave, moving.residual(0), moving.scale(0));
+  EXPECT_LT(std::abs(moving.residual(0)), 1e-6 * std::abs(wave));
+  EXPECT_GT(moving.scale(0), 1.9 * std::abs(wave));
+}
+
 std::string rm3_case(double period, double dt, const char* interaction) {
   char buf[2000];
   std::snprintf(buf, sizeof buf, R"(floatsweep: 1
