@@ -23,12 +23,21 @@ struct SegmentSpan {
   double x = 0, z = 0, dx_dh = 0, dx_dv = 0, dz_dh = 0, dz_dv = 0, grounded = 0;
 };
 
-// (f(a) - f(b)) / (a - b), f' at the midpoint where the two are within round-off of each
-// other (a segment of little or no weight in water: a - b = w l / H).
+// (f(a) - f(b)) / (a - b). Where a and b are close (a segment of little or no weight in
+// water: a - b = w l / H) the difference would cancel: the mean of f' over [b, a] instead, by
+// 6-point Gauss-Legendre (f' is analytic within 1 of the real axis, so on an interval of 0.1
+// the rule is exact to round-off, (0.05)^12).
 template <typename F, typename Fp>
 double divided(double a, double b, F f, Fp f_prime) {
-  if (std::abs(a - b) <= 1e-6 * (1 + std::abs(a) + std::abs(b))) return f_prime(0.5 * (a + b));
-  return (f(a) - f(b)) / (a - b);
+  if (std::abs(a - b) > 0.1) return (f(a) - f(b)) / (a - b);
+  // Abramowitz & Stegun 25.4.30: nodes and weights of the 6-point rule on [-1, 1]
+  static constexpr double kNode[3] = {0.2386191860831969, 0.6612093864662645, 0.9324695142031521};
+  static constexpr double kWeight[3] = {0.4679139345726910, 0.3607615730481386, 0.1713244923791704};
+  const double mid = 0.5 * (a + b), half = 0.5 * (a - b);
+  double sum = 0;
+  for (int k = 0; k < 3; ++k)
+    sum += kWeight[k] * (f_prime(mid + half * kNode[k]) + f_prime(mid - half * kNode[k]));
+  return 0.5 * sum;
 }
 
 SegmentSpan segment_span(double h, double v_top, const CatenarySegment& seg, bool contact) {
@@ -126,16 +135,14 @@ double total_weight(const CatenaryProblem& p) {
 void validate(const CatenaryProblem& p) {
   const std::string who = "catenary of line " + p.name + ": ";
   if (p.segments.empty()) throw std::invalid_argument(who + "no segments");
-  double weight = 0;
-  for (const auto& s : p.segments) weight += s.wet_weight_n_m * s.length_m;
-  if (!(weight > 0))
-    throw std::invalid_argument(who + "the line must weigh more than its buoyancy in all");
   for (const auto& s : p.segments) {
     if (!(s.length_m > 0)) throw std::invalid_argument(who + "segment length must be > 0");
     if (!std::isfinite(s.wet_weight_n_m))
       throw std::invalid_argument(who + "wet weight must be finite");
     if (!(s.ea_n > 0)) throw std::invalid_argument(who + "EA must be > 0");
   }
+  if (!(total_weight(p) > 0))
+    throw std::invalid_argument(who + "the line must weigh more than its buoyancy in all");
   if (!(p.horizontal_span_m >= 0) || !std::isfinite(p.vertical_span_m))
     throw std::invalid_argument(who + "spans must be finite and the horizontal span >= 0");
   if (p.seabed_contact && p.vertical_span_m < 0)

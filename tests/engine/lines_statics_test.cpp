@@ -402,6 +402,20 @@ std::array<double, 2> string_ode(const std::vector<RefSegment>& segs, double h, 
 // pass through the ODE's points.
 TEST(LinesStatics, BuoyantMidSegmentAgreesWithTheStringOde) {
   const double ea = 5e9;
+  // a neutral, a nearly neutral and a lightly buoyant middle first (the catenary's divided
+  // differences where H/w [F(a) - F(b)] would cancel), against the ODE's end point
+  for (const double w_mid : {0.0, 1e-4, -3e-2, -40.0}) {
+    const std::vector<RefSegment> mid = {{300, 800, ea}, {150, w_mid, ea}, {300, 800, ea}};
+    const ln::CatenaryProblem cp =
+        plane_problem("steep-wave", mid, ln::Vec3(0, 0, -300), ln::Vec3(500, 0, -20), false);
+    const ln::CatenarySolution sol = ln::solve_catenary(cp);
+    const auto end =
+        string_ode(mid, sol.h_n, 0, 0, sol.v_n - ref_weight(mid), [](double, double, double) {});
+    std::printf("[statics] middle segment %g N/m: the ODE ends %.2e m, %.2e m from the fairlead\n",
+                w_mid, end[0] - cp.horizontal_span_m, end[1] - cp.vertical_span_m);
+    EXPECT_NEAR(end[0], cp.horizontal_span_m, 1e-6 * 750) << w_mid;
+    EXPECT_NEAR(end[1], cp.vertical_span_m, 1e-6 * 750) << w_mid;
+  }
   const std::vector<RefSegment> segs = {{300, 800, ea}, {150, -1500, ea}, {300, 800, ea}};
   const ln::Vec3 anchor(0, 0, -300), top(500, 0, -20);
   const ln::CatenaryProblem cp = plane_problem("steep-wave", segs, anchor, top, false);
