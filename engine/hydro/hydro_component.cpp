@@ -112,8 +112,8 @@ void HydroSetComponent::assemble(const system::State& s, system::Assembly& out) 
   // each its own term of the convergence yardstick (Assembly::scale sums |each force|: the
   // added inertia and the wave force nearly cancel in a body that follows the waves)
   const auto size = static_cast<Eigen::Index>(6 * nb);
-  Eigen::VectorXd f_wave = Eigen::VectorXd::Zero(size), f_inertia = Eigen::VectorXd::Zero(size),
-                  f_memory = Eigen::VectorXd::Zero(size);
+  Eigen::VectorXd &f_wave = f_wave_, &f_inertia = f_inertia_, &f_memory = f_memory_;
+  for (Eigen::VectorXd* f : {&f_wave, &f_inertia, &f_memory}) f->setZero(size);
   if (waves_) {
     if (s.statics) {
       f_wave = -waves_->mean();
@@ -127,7 +127,7 @@ void HydroSetComponent::assemble(const system::State& s, system::Assembly& out) 
     }
   }
   if (!s.statics) {
-    f_inertia = a_inf_ * nudot;
+    f_inertia.noalias() = a_inf_ * nudot;
     if (memory_) f_memory = memory_->force(nu);
   }
   for (std::size_t i = 0; i < nb; ++i) {

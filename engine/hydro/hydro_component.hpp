@@ -72,6 +72,9 @@ class HydroSetComponent : public system::Component {
   // The wave loads at the last time asked for: Newton evaluates one instant many times.
   mutable double cached_t_ = -1.0;
   mutable Eigen::VectorXd cached_first_, cached_second_;
+  /// assemble()'s body-axes wave, added-inertia and memory forces (scratch kept between
+  /// evaluations, so that a Newton iteration does not allocate them)
+  mutable Eigen::VectorXd f_wave_, f_inertia_, f_memory_;
 };
 
 /// The 6n x 6n block of a 6N x 6N matrix for the linked bodies, with the off-diagonal body

@@ -519,18 +519,21 @@ std::optional<double> LineComponent::end_moment_b(const core::VecX& q) const {
   return end_moment(end_b_, elements(), q);
 }
 
+core::Vec3 LineComponent::end_force(const LineEndTarget& e, const core::Vec3& r_ref, int node,
+                                    double k, const core::VecX& q, double t_s, double ramp,
+                                    bool statics) const {
+  // the end spring's pull, k (r_node - r_target), both relative to r_ref
+  return k * (node_vector(q, node, 0) - target(e, r_ref, q, t_s, ramp, statics).r);
+}
+
 core::Vec3 LineComponent::force_a(const core::VecX& q, double t_s, double ramp,
                                   bool statics) const {
-  const int a = offset_;
-  const Target t = target(end_a_, ref_a_, q, t_s, ramp, statics);
-  return k_a_ * (core::Vec3(q(a), q(a + 2), q(a + 4)) - t.r);
+  return end_force(end_a_, ref_a_, 0, k_a_, q, t_s, ramp, statics);
 }
 
 core::Vec3 LineComponent::force_b(const core::VecX& q, double t_s, double ramp,
                                   bool statics) const {
-  const int b = offset_ + 8 * elements();
-  const Target t = target(end_b_, ref_b_, q, t_s, ramp, statics);
-  return k_b_ * (core::Vec3(q(b), q(b + 2), q(b + 4)) - t.r);
+  return end_force(end_b_, ref_b_, elements(), k_b_, q, t_s, ramp, statics);
 }
 
 double LineComponent::suspended_length(const core::VecX& q) const {

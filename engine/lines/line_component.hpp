@@ -161,6 +161,9 @@ class LineComponent : public system::Component {
   /// The rotational end spring of e at node `node`, if it has one.
   void assemble_end_rotation(const LineEndTarget& e, int node, const system::State& s,
                              system::Assembly& out) const;
+  /// force_a / _b: the end spring (stiffness k, N/m) of end e at node `node`.
+  core::Vec3 end_force(const LineEndTarget& e, const core::Vec3& r_ref, int node, double k,
+                       const core::VecX& q, double t_s, double ramp, bool statics) const;
   /// end_moment_a / _b of end e at node `node`.
   std::optional<double> end_moment(const LineEndTarget& e, int node, const core::VecX& q) const;
 

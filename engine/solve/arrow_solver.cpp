@@ -220,11 +220,11 @@ std::optional<int> ArrowSolver::factor_blocks(const ArrowMatrix& a,
                                               const std::vector<char>* which) {
   // The lines are independent; each writes only its own factors, so the result does not
   // depend on the number of threads.
-  std::vector<int> todo;
-  todo.reserve(a.blocks.size());
+  todo_.clear();
   for (std::size_t k = 0; k < a.blocks.size(); ++k) {
-    if (!which || (*which)[k]) todo.push_back(static_cast<int>(k));
+    if (!which || (*which)[k]) todo_.push_back(static_cast<int>(k));
   }
+  const std::vector<int>& todo = todo_;
   const int count = static_cast<int>(todo.size());
 #pragma omp parallel for num_threads(threads_) schedule(dynamic) if (threads_ > 1 && count > 1)
   for (int q = 0; q < count; ++q) {

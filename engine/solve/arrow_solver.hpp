@@ -69,8 +69,9 @@ class ArrowSolver {
   std::vector<bool> fixed_;
   std::vector<ArrowBlock> shape_;  ///< offsets and U_k of the (scaled) blocks (no band, no L_k)
   std::vector<BlockFactor> factors_;
-  core::MatX body_;  ///< B scaled, fixed rows and columns the identity (refactor_blocks)
-  core::MatX s_;     ///< S before its LU (kept to reuse the storage)
+  std::vector<int> todo_;  ///< the blocks factor_blocks() factors (kept: no allocation)
+  core::MatX body_;        ///< B scaled, fixed rows and columns the identity (refactor_blocks)
+  core::MatX s_;           ///< S before its LU (kept to reuse the storage)
   Eigen::PartialPivLU<core::MatX> schur_;
 };
 
