@@ -76,6 +76,27 @@ void check_covers(const std::vector<double>& time_s, const core::SourceLocation&
           source + "'");
 }
 
+// What each part of the case needs of the others, once all are read.
+void check_consistency(const model::Case& c) {
+  const auto& env = c.environment;
+  const bool any_hydro = std::any_of(c.bodies.begin(), c.bodies.end(),
+                                     [](const auto& b) { return !b.hydro.set.empty(); });
+  if (env.waves.spectrum != model::WaveSpectrum::none && !any_hydro && c.lines.empty()) {
+    core::SourceLocation at;
+    at.file = c.source_file;
+    at.key_path = "environment.waves";
+    throw core::InputError(at, "a body with a hydro data set, or a line, for the waves to act on",
+                           "waves without a hydro data set or a line (nothing for them to act on)");
+  }
+  if (c.analysis.wave_drift != model::WaveDrift::none &&
+      env.waves.spectrum == model::WaveSpectrum::none) {
+    core::SourceLocation at = c.analysis.where;
+    if (at.file.empty()) at.file = c.source_file;
+    at.key_path = "analysis.wave_drift";
+    throw core::InputError(at, "waves for the wave drift to come from", "wave drift without waves");
+  }
+}
+
 void check_time_series_cover(const model::Case& c) {
   if (c.analysis.type == model::AnalysisType::statics) return;
   const double d = c.analysis.duration_s;
@@ -131,6 +152,7 @@ model::Case parse_case(const std::string& text, const std::string& file_label,
   if (auto k = root.find("connections")) c.connections = detail::read_connections(*k, c);
   c.analysis = detail::read_analysis(root.at("analysis", "the analysis to run"), c);
   check_time_series_cover(c);
+  check_consistency(c);
   return c;
 }
 

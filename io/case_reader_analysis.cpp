@@ -23,7 +23,6 @@ void read_time_stepping(const YamlNode& a, model::Analysis& an, bool with_lines)
       r->fail("a ramp no longer than the duration (" + format_number(an.duration_s) + " s)",
               format_number(an.ramp_s) + " s");
   }
-  an.output_interval_s = an.time_step_s;
   if (auto o = a.find("output_interval")) {
     const double oi = o->as_positive("s");
     const double ratio = oi / an.time_step_s;

@@ -114,7 +114,7 @@ void read_morison_strips(const YamlNode& node, model::HullLoad& h) {
   }
   if (auto c = node.find("centre")) {
     const auto xy = c->as_numbers(2, "m, body axes [x, y] of the strips' axis");
-    h.centre_m = Vec3(xy[0], xy[1], 0.0);
+    h.centre_m = core::Vec3(xy[0], xy[1], 0.0);
   }
 }
 
@@ -172,7 +172,7 @@ model::HullLoad read_hull_load(const YamlNode& node, bool wind, const std::strin
       h.draft_m = node.required_positive("draft", "m, T");
     }
   }
-  h.centre_m = node.vec3_or("centre", Vec3::Zero(), "m, body axes");
+  h.centre_m = node.vec3_or("centre", core::Vec3::Zero(), "m, body axes");
   return h;
 }
 
@@ -228,14 +228,15 @@ model::Body read_body(const YamlNode& item, const model::Case& c, const std::str
     b.hydro.body = static_cast<int>(h->integer_or("body", 1, 1));
   }
   b.mass_kg = item.required_positive("mass", "kg");
-  b.cog_m = item.vec3_or("cog", Vec3::Zero(), "m, body axes");
+  b.cog_m = item.vec3_or("cog", core::Vec3::Zero(), "m, body axes");
   const std::string rot =
       item.exactly_one_of({"radii_of_gyration", "inertia"}, "the rotational inertia");
   if (rot == "radii_of_gyration") {
     const YamlNode r = item.at(rot);
     const auto v = r.as_numbers(3, "m");
     for (std::size_t i = 0; i < 3; ++i) r.item(i).as_non_negative("m");
-    b.inertia_cog_kg_m2 = b.mass_kg * Vec3(v[0] * v[0], v[1] * v[1], v[2] * v[2]).asDiagonal();
+    b.inertia_cog_kg_m2 =
+        b.mass_kg * core::Vec3(v[0] * v[0], v[1] * v[1], v[2] * v[2]).asDiagonal();
   } else {
     b.inertia_cog_kg_m2 = read_inertia(item.at(rot));
   }

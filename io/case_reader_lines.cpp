@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
+#include "engine/lines/rod_element.hpp"
 #include "io/case_reader_internal.hpp"
 #include "io/csv_reader.hpp"
 
@@ -131,11 +133,26 @@ model::Line read_line(const YamlNode& item, const model::Case& c, const std::str
   }
   int total_elements = 0;
   for (const auto& seg : line.segments) total_elements += seg.elements;
-  // a moment on the end's tangent needs bending stiffness to carry it into the line
   auto type_of = [&](const model::Segment& seg) -> const model::LineType& {
     return *std::find_if(c.line_types.begin(), c.line_types.end(),
                          [&](const auto& lt) { return lt.name == seg.type; });
   };
+  // Buoyant segments are fine (a lazy wave), a line that floats as a whole is not: its
+  // catenary start (and a mooring) needs a net weight in water.
+  double line_weight_n = 0.0;
+  for (const auto& seg : line.segments) {
+    const auto rod = engine::lines::rod_properties(type_of(seg), c.environment.water_density_kg_m3,
+                                                   c.environment.gravity_m_s2);
+    line_weight_n += rod.wet_weight_n_m * seg.length_m;
+  }
+  if (!(line_weight_n > 0)) {
+    core::SourceLocation at = line.where;
+    if (at.file.empty()) at.file = c.source_file;
+    std::ostringstream found;
+    found << "segments weighing " << line_weight_n << " N in water in all";
+    throw core::InputError(at, "a line that weighs more than its buoyancy", found.str());
+  }
+  // a moment on the end's tangent needs bending stiffness to carry it into the line
   for (const auto* e : {&line.end_a, &line.end_b}) {
     if (!(e->rotational_stiffness_n_m_rad > 0)) continue;
     const model::Segment& seg = e == &line.end_a ? line.segments.front() : line.segments.back();
@@ -154,6 +171,16 @@ model::Line read_line(const YamlNode& item, const model::Case& c, const std::str
           a.at("node", "a node index (0 = end_a)").as_integer(0, "node", total_elements));
       at.mass_kg = a.non_negative_or("mass", 0.0, "kg");
       at.weight_in_water_n = a.number_or("weight_in_water", 0.0, "N, down positive");
+      // Archimedes: w = (m - rho V) g, so a weight in water above m g displaces less than
+      // no water at all
+      const double g = c.environment.gravity_m_s2;
+      const double displaced_kg = at.mass_kg - at.weight_in_water_n / g;
+      if (displaced_kg < -1e-9 * std::max(at.mass_kg, 1.0)) {
+        std::ostringstream expected, found;
+        expected << "weight_in_water at most mass x g (" << at.mass_kg * g << " N)";
+        found << "weight_in_water " << at.weight_in_water_n << " N: more than it weighs in air";
+        throw core::InputError(at.where, expected.str(), found.str());
+      }
       at.added_mass_kg = a.non_negative_or("added_mass", 0.0, "kg");
       // the drag needs both its coefficient and its area: one alone is a mistake
       if (a.find("cd") && !a.find("area")) a.at("area", "the projected area (m^2) that cd acts on");

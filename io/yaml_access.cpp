@@ -353,9 +353,9 @@ std::vector<double> YamlNode::as_numbers(std::size_t n, const std::string& unit)
   return out;
 }
 
-Vec3 YamlNode::as_vec3(const std::string& unit) const {
+core::Vec3 YamlNode::as_vec3(const std::string& unit) const {
   const auto v = as_numbers(3, unit);
-  return Vec3(v[0], v[1], v[2]);
+  return core::Vec3(v[0], v[1], v[2]);
 }
 
 Vec6 YamlNode::as_vec6(const std::string& unit) const {
@@ -474,12 +474,12 @@ std::size_t YamlNode::enum_or(const std::string& key, const std::vector<std::str
   return n ? n->as_enum(names) : fallback;
 }
 
-Vec3 YamlNode::required_vec3(const std::string& key, const std::string& unit) const {
+core::Vec3 YamlNode::required_vec3(const std::string& key, const std::string& unit) const {
   return at(key, unit.empty() ? "3 numbers" : "3 numbers, " + unit).as_vec3(unit);
 }
 
-Vec3 YamlNode::vec3_or(const std::string& key, const Vec3& fallback,
-                       const std::string& unit) const {
+core::Vec3 YamlNode::vec3_or(const std::string& key, const core::Vec3& fallback,
+                             const std::string& unit) const {
   auto n = find(key);
   return n ? n->as_vec3(unit) : fallback;
 }

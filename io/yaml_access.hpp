@@ -16,10 +16,10 @@
 #include <vector>
 
 #include "engine/core/errors.hpp"
+#include "engine/core/types.hpp"
 
 namespace floatsweep::io {
 
-using Vec3 = Eigen::Vector3d;
 using Vec6 = Eigen::Matrix<double, 6, 1>;
 using Mat3 = Eigen::Matrix3d;
 using Mat6 = Eigen::Matrix<double, 6, 6>;
@@ -123,7 +123,7 @@ class YamlNode {
   std::size_t as_enum(const std::vector<std::string>& names) const;
   /// A list of exactly n numbers.
   std::vector<double> as_numbers(std::size_t n, const std::string& unit = "") const;
-  Vec3 as_vec3(const std::string& unit = "") const;
+  core::Vec3 as_vec3(const std::string& unit = "") const;
   Vec6 as_vec6(const std::string& unit = "") const;
   /// A list of 6 numbers (the diagonal) or 6 lists of 6 numbers. With
   /// `non_negative_diagonal`, a negative diagonal term fails at that term.
@@ -152,8 +152,9 @@ class YamlNode {
   std::size_t required_enum(const std::string& key, const std::vector<std::string>& names) const;
   std::size_t enum_or(const std::string& key, const std::vector<std::string>& names,
                       std::size_t fallback) const;
-  Vec3 required_vec3(const std::string& key, const std::string& unit = "") const;
-  Vec3 vec3_or(const std::string& key, const Vec3& fallback, const std::string& unit = "") const;
+  core::Vec3 required_vec3(const std::string& key, const std::string& unit = "") const;
+  core::Vec3 vec3_or(const std::string& key, const core::Vec3& fallback,
+                     const std::string& unit = "") const;
   Vec6 vec6_or(const std::string& key, const Vec6& fallback, const std::string& unit = "") const;
   Vec6 required_vec6(const std::string& key, const std::string& unit = "") const;
   Mat6 matrix6_or(const std::string& key, const Mat6& fallback,

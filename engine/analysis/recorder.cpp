@@ -2,7 +2,7 @@
 
 namespace floatsweep::engine::analysis {
 
-Recorder::Recorder(const system::System& sys)
+Recorder::Recorder(const build::System& sys)
     : sys_(sys),
       motion_(sys.bodies().size()),
       tension_(sys.springs().size()),

@@ -6,15 +6,15 @@
 #include <optional>
 #include <vector>
 
+#include "engine/build/system.hpp"
 #include "engine/core/results.hpp"
 #include "engine/environment/wave_kinematics.hpp"
-#include "engine/system/system.hpp"
 
 namespace floatsweep::engine::analysis {
 
 class Recorder {
  public:
-  explicit Recorder(const system::System& sys);
+  explicit Recorder(const build::System& sys);
   /// Also records the wave elevation (m) at the global origin: `environment/wave_elevation`.
   void record_wave_elevation(environment::WaveField field) { waves_ = std::move(field); }
   void record(double t_s, const core::VecX& q, const core::VecX& v);
@@ -26,7 +26,7 @@ class Recorder {
   std::vector<core::Dataset> datasets() const;
 
  private:
-  const system::System& sys_;
+  const build::System& sys_;
   std::vector<double> time_s_;
   std::vector<std::vector<double>> motion_;           ///< per body, nt x 6 row-major
   std::vector<std::vector<double>> tension_;          ///< per spring, nt

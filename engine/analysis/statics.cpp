@@ -26,7 +26,7 @@ struct Evaluation {
   int worst = 0;
 };
 
-void evaluate(const system::System& sys, const core::VecX& q, const std::vector<bool>& held,
+void evaluate(const build::System& sys, const core::VecX& q, const std::vector<bool>& held,
               bool tangent, Evaluation& e) {
   const core::VecX zero = core::VecX::Zero(sys.size());
   e.assembly.reset(tangent);
@@ -36,7 +36,7 @@ void evaluate(const system::System& sys, const core::VecX& q, const std::vector<
 
 }  // namespace
 
-StaticResult solve_statics(const system::System& sys, const core::VecX& q_start,
+StaticResult solve_statics(const build::System& sys, const core::VecX& q_start,
                            StaticOptions options) {
   StaticResult out;
   core::VecX q = q_start;

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "engine/build/system.hpp"
 #include "engine/solve/linear_solver.hpp"
-#include "engine/system/system.hpp"
 
 namespace floatsweep::engine::analysis {
 
@@ -26,7 +26,7 @@ struct StaticResult {
 
 /// Throws core::NumericalError (time 0, the coordinate) when there is no equilibrium: an
 /// unbalanced load on a coordinate without restoring, or no convergence.
-StaticResult solve_statics(const system::System& sys, const core::VecX& q_start,
+StaticResult solve_statics(const build::System& sys, const core::VecX& q_start,
                            StaticOptions options = {});
 
 }  // namespace floatsweep::engine::analysis

@@ -4,18 +4,18 @@
 
 #include <cmath>
 
+#include "engine/loads/applied_load.hpp"
 #include "engine/time/generalized_alpha.hpp"
 
 namespace floatsweep::engine::analysis {
 
-TimeDomainResult run_time_domain(system::System& sys, const model::Analysis& analysis,
+TimeDomainResult run_time_domain(build::System& sys, const model::Analysis& analysis,
                                  const core::VecX& q_start, Recorder& recorder,
                                  const Progress& progress) {
   TimeDomainResult out;
   const double h = analysis.time_step_s;
   const long n_steps = std::lround(analysis.duration_s / h);
-  const long every = std::max(
-      1L, analysis.output_interval_s > 0.0 ? std::lround(analysis.output_interval_s / h) : 1L);
+  const long every = std::max(1L, std::lround(model::output_interval_s(analysis) / h));
   time::StepperOptions opts;
   opts.rho_infinity = analysis.rho_infinity;
   opts.tolerance = analysis.newton_tolerance;
@@ -41,7 +41,7 @@ TimeDomainResult run_time_domain(system::System& sys, const model::Analysis& ana
   s.v = core::VecX::Zero(sys.size());
   s.t_s = 0.0;
   try {
-    sys.start(0.0, s.q, s.v);
+    sys.start({0.0, 0.0, 0.0, loads::ramp_factor(0.0, analysis.ramp_s)}, s.q, s.v);
     s.a = stepper.initial_acceleration(s.q, s.v, 0.0);
     recorder.record(0.0, s.q, s.v);
     for (long n = 1; n <= n_steps; ++n) {

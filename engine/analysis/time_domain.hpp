@@ -6,9 +6,9 @@
 #include <optional>
 
 #include "engine/analysis/recorder.hpp"
+#include "engine/build/system.hpp"
 #include "engine/core/errors.hpp"
 #include "engine/model/model.hpp"
-#include "engine/system/system.hpp"
 
 namespace floatsweep::engine::analysis {
 
@@ -28,7 +28,7 @@ struct TimeDomainResult {
 /// Integrates from q_start (at rest) to analysis.duration_s, recording every output_interval.
 /// A numerical failure ends the run: what was recorded up to it is kept, and `failure` says
 /// when and where.
-TimeDomainResult run_time_domain(system::System& sys, const model::Analysis& analysis,
+TimeDomainResult run_time_domain(build::System& sys, const model::Analysis& analysis,
                                  const core::VecX& q_start, Recorder& recorder,
                                  const Progress& progress = {});
 

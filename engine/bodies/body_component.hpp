@@ -15,7 +15,7 @@
 
 #include "engine/loads/applied_load.hpp"
 #include "engine/model/model.hpp"
-#include "engine/system/assembly.hpp"
+#include "engine/system/component.hpp"
 
 namespace floatsweep::engine::bodies {
 

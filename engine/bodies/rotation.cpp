@@ -30,7 +30,7 @@ Mat3 elementary(int axis, double angle, int order) {
 
 }  // namespace
 
-Mat3 skew(const Vec3& a) {
+Mat3 skew(const core::Vec3& a) {
   Mat3 m;
   m << 0.0, -a.z(), a.y(), a.z(), 0.0, -a.x(), -a.y(), a.x(), 0.0;
   return m;

@@ -7,9 +7,10 @@
 #include <Eigen/Dense>
 #include <array>
 
+#include "engine/core/types.hpp"
+
 namespace floatsweep::engine::bodies {
 
-using Vec3 = Eigen::Vector3d;
 using Mat3 = Eigen::Matrix3d;
 
 /// Euler angles (rad): roll phi, pitch theta, yaw psi.
@@ -35,6 +36,6 @@ Mat3 body_rate_matrix(const EulerAngles& a);
 std::array<Mat3, 2> body_rate_matrix_derivatives(const EulerAngles& a);
 
 /// Skew matrix: skew(a) b = a x b.
-Mat3 skew(const Vec3& a);
+Mat3 skew(const core::Vec3& a);
 
 }  // namespace floatsweep::engine::bodies

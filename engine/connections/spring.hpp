@@ -8,7 +8,7 @@
 #include <string>
 
 #include "engine/model/model.hpp"
-#include "engine/system/assembly.hpp"
+#include "engine/system/component.hpp"
 
 namespace floatsweep::engine::connections {
 

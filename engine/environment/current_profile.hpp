@@ -1,5 +1,5 @@
 #pragma once
-// Current speed against depth, piecewise linear, one heading (case-format.md `current`).
+// Current speed against depth, piecewise linear, one heading (docs/input-reference.md `current`).
 
 #include <vector>
 

@@ -1,7 +1,7 @@
 #pragma once
 // Linear (Airy) wave kinematics in finite depth, long-crested, for lines and Morison members.
 //
-// Frame (case-format.md): z up, z = 0 the mean free surface, sea floor at z = -h. The waves
+// Frame (docs/environment.md): z up, z = 0 the mean free surface, sea floor at z = -h. The waves
 // travel TOWARDS the heading beta, counter-clockwise from +x. Phase convention:
 //   eta(x, y, t) = sum_j a_j cos(omega_j t - k_j (x cos beta + y sin beta) + phase_j),
 // so at the origin eta = Re sum_j A_j e^{i omega_j t} with A_j = a_j e^{i phase_j}: the same

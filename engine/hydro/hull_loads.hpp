@@ -21,7 +21,7 @@
 #include "engine/environment/current_profile.hpp"
 #include "engine/environment/wind.hpp"
 #include "engine/model/model.hpp"
-#include "engine/system/assembly.hpp"
+#include "engine/system/component.hpp"
 
 namespace floatsweep::engine::hydro {
 

@@ -83,13 +83,14 @@ void HydroSetComponent::refresh_headings(const core::VecX& q) {
   cached_t_ = -1.0;
 }
 
-void HydroSetComponent::start(double, const core::VecX& q, const core::VecX& v) {
+void HydroSetComponent::start(const system::StepContext&, const core::VecX& q,
+                              const core::VecX& v) {
   refresh_headings(q);
   if (memory_) memory_->start(body_velocities(q, v));
 }
 
-void HydroSetComponent::begin_step(double, double, double alpha_f) {
-  if (memory_) memory_->begin_step(alpha_f);
+void HydroSetComponent::begin_step(const system::StepContext& step) {
+  if (memory_) memory_->begin_step(step.h_s, step.alpha_f);
 }
 
 void HydroSetComponent::end_step(double, const core::VecX& q, const core::VecX& v) {

@@ -17,7 +17,7 @@
 #include "engine/hydro/radiation_memory.hpp"
 #include "engine/hydro/wave_loads.hpp"
 #include "engine/model/model.hpp"
-#include "engine/system/assembly.hpp"
+#include "engine/system/component.hpp"
 
 namespace floatsweep::engine::hydro {
 
@@ -47,8 +47,9 @@ class HydroSetComponent : public system::Component {
 
   const std::string& name() const override { return name_; }
   void assemble(const system::State& s, system::Assembly& out) const override;
-  void start(double t_s, const core::VecX& q, const core::VecX& v) override;
-  void begin_step(double t_n_s, double h_s, double alpha_f) override;
+  void start(const system::StepContext& at, const core::VecX& q, const core::VecX& v) override;
+  /// Throws std::logic_error for a step other than the one the memory's kernel is sampled at.
+  void begin_step(const system::StepContext& step) override;
   void end_step(double t_s, const core::VecX& q, const core::VecX& v) override;
 
   /// The infinite-frequency added mass in use (kg ...), with the interaction mask applied.

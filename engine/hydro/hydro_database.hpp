@@ -9,6 +9,8 @@
 // elevation at the global origin (WAMIT User Manual v7, section 3 / eq. 3.1).
 
 #include <Eigen/Dense>
+#include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -106,6 +108,10 @@ struct HydroDatabase {
 /// The mean drift implied by a difference-frequency QTF: Re Q(w, w) on its diagonal, per
 /// heading (N/m^2, N m/m^2). Throws std::invalid_argument for a sum-frequency QTF.
 MeanDrift mean_drift_from_difference_qtf(const Qtf& qtf);
+
+/// The WAMIT data sets of a case, by their name in the case's `hydro` list. io reads them
+/// (io/hydro_library.hpp), so that the engine itself never touches a file.
+using HydroLibrary = std::map<std::string, std::shared_ptr<const HydroDatabase>>;
 
 /// Short names of the six modes of a body: "surge", "sway", "heave", "roll", "pitch", "yaw".
 const char* mode_name(int mode_in_body);

@@ -29,7 +29,7 @@ inline constexpr double kHeadingMatchDeg = 1e-6;
 /// A QTF tabulated at one heading only (the usual second-order run, and the public OC4 and
 /// IEA-15 sets) stands for relative headings within this angle of it (deg): the small yaw of
 /// a moored body, as the coefficients of one heading were used within 5 deg of it in the
-/// reference dissertation (theory-notes). Beyond it a lookup is an InputError, never an
+/// reference dissertation (docs/hydro-data.md). Beyond it a lookup is an InputError, never an
 /// extrapolation. The same holds for the mean drift taken from that QTF's diagonal.
 inline constexpr double kQtfLoneHeadingTolDeg = 5.0;
 

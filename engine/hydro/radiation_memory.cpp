@@ -1,6 +1,8 @@
 #include "engine/hydro/radiation_memory.hpp"
 
+#include <cmath>
 #include <stdexcept>
+#include <string>
 
 namespace floatsweep::engine::hydro {
 
@@ -24,7 +26,12 @@ void RadiationMemory::start(const Eigen::VectorXd& nu0) {
   constant_ = -(half_h_k0_ * nu0);
 }
 
-void RadiationMemory::begin_step(double alpha_f) {
+void RadiationMemory::begin_step(double h_s, double alpha_f) {
+  // the same step up to the round-off of t / n (the clock is n h, not a sum of steps)
+  if (!(std::abs(h_s - k_.dt_s) <= 1e-12 * k_.dt_s)) {
+    throw std::logic_error("radiation memory: a step of " + std::to_string(h_s) +
+                           " s, the kernel is sampled at " + std::to_string(k_.dt_s) + " s");
+  }
   alpha_f_ = alpha_f;
   const std::size_t m = k_.k.size() - 1;  // K_0 .. K_M
   const std::size_t size = history_.size();

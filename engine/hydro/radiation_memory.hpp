@@ -23,8 +23,9 @@ class RadiationMemory {
 
   /// The velocity at t = 0 (m/s, rad/s, body axes, stacked); everything before it is rest.
   void start(const Eigen::VectorXd& nu0);
-  /// Prepares the step from the last committed state.
-  void begin_step(double alpha_f);
+  /// Prepares the step of size h_s from the last committed state. The kernel is sampled at
+  /// one step: any other h_s is a std::logic_error (the run and its memory disagree).
+  void begin_step(double h_s, double alpha_f);
   /// mu at the step's intermediate instant for the velocity nu_f there (N, N m).
   Eigen::VectorXd force(const Eigen::VectorXd& nu_f) const;
   /// d force / d nu_f = (h/2) K_0.

@@ -8,7 +8,6 @@
 
 #include "engine/bodies/kinematics.hpp"
 #include "engine/lines/rod_residual.hpp"
-#include "engine/loads/applied_load.hpp"
 
 namespace floatsweep::engine::lines {
 namespace {
@@ -343,10 +342,9 @@ void LineComponent::set_node_loads(std::vector<NodeLoad> loads) {
 }
 
 void LineComponent::set_water(environment::CurrentProfile current,
-                              std::shared_ptr<const environment::WaveField> waves, double ramp_s) {
+                              std::shared_ptr<const environment::WaveField> waves) {
   current_ = std::move(current);
   waves_ = std::move(waves);
-  ramp_s_ = ramp_s;
 }
 
 void LineComponent::store_gauss_positions(const core::VecX& q) {
@@ -362,13 +360,14 @@ void LineComponent::store_gauss_positions(const core::VecX& q) {
   }
 }
 
-void LineComponent::start(double t_s, const core::VecX& q, const core::VecX& /*v*/) {
+void LineComponent::start(const system::StepContext& at, const core::VecX& q,
+                          const core::VecX& /*v*/) {
   history_a_ = {};
   history_b_ = {};
   step_.valid = false;
   store_gauss_positions(q);
   // the initial acceleration already meets the current (the static state had its drag)
-  update_water(t_s);
+  update_water(at.t_n_s, at.ramp);
 }
 
 void LineComponent::end_step(double /*t_s*/, const core::VecX& q, const core::VecX& /*v*/) {
@@ -413,9 +412,9 @@ core::Vec3 LineComponent::end_offset(const LineEndTarget& e, const core::Vec3& r
   return core::Vec3(q_f(row), q_f(row + 2), q_f(row + 4)) - t.r;
 }
 
-void LineComponent::predict(double t_n_s, double h_s, double alpha_f, double ramp,
-                            const core::VecX& q_n, core::VecX& q) {
-  step_.t_f_s = t_n_s + (1.0 - alpha_f) * h_s;
+void LineComponent::predict(const system::StepContext& step, const core::VecX& q_n, core::VecX& q) {
+  const double h_s = step.h_s, alpha_f = step.alpha_f, ramp = step.ramp;
+  step_.t_f_s = step.t_f_s();
   step_.h_s = h_s;
   step_.alpha_f = alpha_f;
   step_.ramp = ramp;
@@ -439,13 +438,12 @@ void LineComponent::predict(double t_n_s, double h_s, double alpha_f, double ram
   place(end_b_, ref_b_, elements(), history_b_);
 }
 
-void LineComponent::begin_step(double t_n_s, double h_s, double alpha_f) {
-  update_water(t_n_s + (1.0 - alpha_f) * h_s);
+void LineComponent::begin_step(const system::StepContext& step) {
+  update_water(step.t_f_s(), step.ramp);
 }
 
-void LineComponent::update_water(double t) {
+void LineComponent::update_water(double t, double ramp) {
   if (!has_water() || gauss_at_.size() != static_cast<std::size_t>(elements())) return;
-  const double ramp = loads::ramp_factor(t, ramp_s_);
   const bool waves = waves_ && !waves_->calm() && ramp > 0.0;
   // the fluid's velocity and acceleration at p: the current, and the ramped waves
   auto fluid_at = [&](const Vec3& p, Vec3& vel, Vec3& acc) {

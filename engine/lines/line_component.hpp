@@ -40,7 +40,7 @@
 #include "engine/lines/node_loads.hpp"
 #include "engine/lines/rod_residual.hpp"
 #include "engine/model/model.hpp"
-#include "engine/system/assembly.hpp"
+#include "engine/system/component.hpp"
 
 namespace floatsweep::engine::lines {
 
@@ -89,21 +89,20 @@ class LineComponent : public system::Component {
   /// wave length in one step, and a Newton iteration then costs no wave sum. In statics the
   /// current acts at the Gauss points' actual positions.
   void set_water(environment::CurrentProfile current,
-                 std::shared_ptr<const environment::WaveField> waves, double ramp_s);
-  void start(double t_s, const core::VecX& q, const core::VecX& v) override;
+                 std::shared_ptr<const environment::WaveField> waves);
+  void start(const system::StepContext& at, const core::VecX& q, const core::VecX& v) override;
   void set_outputs(LineOutputs outputs) { outputs_ = std::move(outputs); }
   /// Point masses, clump weights and buoyancy modules at nodes (node < 0 or > elements():
   /// std::invalid_argument).
   void set_node_loads(std::vector<NodeLoad> loads);
   const LineOutputs& outputs() const { return outputs_; }
-  void begin_step(double t_n_s, double h_s, double alpha_f) override;
+  void begin_step(const system::StepContext& step) override;
   /// The end nodes: at the step's residual time the spring holds each one at its target
   /// plus an offset F / k that follows the end force; the prediction puts it there, with
   /// that offset extrapolated from the last two steps. Their own Taylor series would carry
   /// the (-alpha_f / (1 - alpha_f))^n step-to-step mode of a nearly algebraic unknown
   /// (docs/theory.md section 7), which no Newton matrix of an earlier step removes in one go.
-  void predict(double t_n_s, double h_s, double alpha_f, double ramp, const core::VecX& q_n,
-               core::VecX& q) override;
+  void predict(const system::StepContext& step, const core::VecX& q_n, core::VecX& q) override;
   void end_step(double t_s, const core::VecX& q, const core::VecX& v) override;
 
   int offset() const { return offset_; }
@@ -188,7 +187,6 @@ class LineComponent : public system::Component {
   // the water (set_water) and its kinematics at the Gauss points for the current step
   environment::CurrentProfile current_;
   std::shared_ptr<const environment::WaveField> waves_;
-  double ramp_s_ = 0.0;
   std::vector<std::array<Vec3, kGaussPoints>> gauss_at_;  ///< per element, start of the step
   std::vector<FluidAtGauss> fluid_;                       ///< per element, this step
   std::vector<Vec3> node_load_at_;  ///< per node load, its node's position at the step's start
@@ -224,8 +222,9 @@ class LineComponent : public system::Component {
   core::Vec3 node_vector(const core::VecX& q, int n, int first) const;
   bool has_water() const { return !current_.empty() || (waves_ && !waves_->calm()); }
   void store_gauss_positions(const core::VecX& q);
-  /// The water's kinematics at the stored Gauss points at time t_s.
-  void update_water(double t_s);
+  /// The water's kinematics at the stored Gauss points at time t_s, the waves ramped in by
+  /// `ramp` (0..1).
+  void update_water(double t_s, double ramp);
 };
 
 }  // namespace floatsweep::engine::lines

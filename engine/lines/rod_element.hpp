@@ -1,5 +1,5 @@
 #pragma once
-// One finite element of Garrett's extensible rod (theory-notes section 3), as a pure function
+// One finite element of Garrett's extensible rod (docs/line-model.md), as a pure function
 // of its unknowns. Everything the line model assembles comes from here.
 //
 // ---------------------------------------------------------------- unknowns (15), in order

@@ -1,5 +1,5 @@
 #pragma once
-// The Model: an immutable, typed image of one case file (../shared/docs/case-format.md).
+// The Model: an immutable, typed image of one case file (docs/input-reference.md).
 // io/case_reader fills it and does all validation; the engine only reads it.
 // Everything here is SI and angles are RADIANS (the reader converts the file's degrees),
 // except headings, which stay in degrees as the contract reports them (`*_deg`).
@@ -12,10 +12,10 @@
 #include <vector>
 
 #include "engine/core/errors.hpp"
+#include "engine/core/types.hpp"
 
 namespace floatsweep::model {
 
-using Vec3 = Eigen::Vector3d;
 using Vec6 = Eigen::Matrix<double, 6, 1>;
 using Mat3 = Eigen::Matrix3d;
 using Mat6 = Eigen::Matrix<double, 6, 6>;
@@ -117,8 +117,9 @@ struct HullLoad {
   std::string table_path;  ///< resolved; CSV columns angle_deg, cx, cy, cmz
   /// The table's rows (angle_deg, cx, cy, cmz), angle from 0 to 180 (mirrored) or 360.
   std::vector<std::array<double, 4>> table;
-  double coefficient = 0.0;      ///< `coefficient` model: F = c V^2, N s^2/m^2
-  Vec3 centre_m = Vec3::Zero();  ///< point of action, body axes; `morison`: (x, y, 0) of the axis
+  double coefficient = 0.0;  ///< `coefficient` model: F = c V^2, N s^2/m^2
+  core::Vec3 centre_m =
+      core::Vec3::Zero();  ///< point of action, body axes; `morison`: (x, y, 0) of the axis
   std::vector<MorisonStrip> strips;  ///< `morison` model (current only), in the file's order
 };
 
@@ -147,7 +148,7 @@ struct Body {
   std::string name;
   HydroRef hydro;
   double mass_kg = 0.0;
-  Vec3 cog_m = Vec3::Zero();              ///< body axes, relative to the reference point
+  core::Vec3 cog_m = core::Vec3::Zero();  ///< body axes, relative to the reference point
   Mat3 inertia_cog_kg_m2 = Mat3::Zero();  ///< about the cog, body axes (from radii or matrix)
   Vec6 position = Vec6::Zero();  ///< initial x y z (m) roll pitch yaw (rad), reference point
   HydrostaticsSource hydrostatics = HydrostaticsSource::none;
@@ -193,21 +194,21 @@ enum class LineEndKind { anchor, body, prescribed };
 
 struct LineEnd {
   LineEndKind kind = LineEndKind::anchor;
-  Vec3 point_m = Vec3::Zero();  ///< anchor/prescribed: global; body: body axes
+  core::Vec3 point_m = core::Vec3::Zero();  ///< anchor/prescribed: global; body: body axes
   std::string body;
   // prescribed motion: harmonic (amplitude, period, phase) or a time series of offsets
   bool prescribed_harmonic = false;
-  Vec3 amplitude_m = Vec3::Zero();
+  core::Vec3 amplitude_m = core::Vec3::Zero();
   double period_s = 0.0;
   double phase_rad = 0.0;
   std::vector<double> time_s;
-  std::vector<Vec3> offsets_m;
+  std::vector<core::Vec3> offsets_m;
   /// Rotational spring on the line's tangent at this end (risers with bending stiffness):
   /// energy k |tau - d|^2 / 2 with tau the unit tangent dr/ds (pointing from end a towards
   /// end b) and d `direction` (global; body axes for a body end, turning with the body);
   /// k ~ the moment per radian for small angles, N m/rad. 0: a pinned end.
   double rotational_stiffness_n_m_rad = 0.0;
-  Vec3 direction = Vec3::Zero();  ///< unit
+  core::Vec3 direction = core::Vec3::Zero();  ///< unit
   core::SourceLocation rotational_where;
   core::SourceLocation where;
 };
@@ -245,8 +246,8 @@ struct Line {
 // ---------------------------------------------------------------- connections
 struct ConnectionEnd {
   bool is_anchor = false;
-  std::string body;             ///< when !is_anchor
-  Vec3 point_m = Vec3::Zero();  ///< body axes on a body, global for an anchor
+  std::string body;                         ///< when !is_anchor
+  core::Vec3 point_m = core::Vec3::Zero();  ///< body axes on a body, global for an anchor
 };
 
 /// A spring (optionally with a damper) along the line between two points.
@@ -273,9 +274,8 @@ enum class NewtonSolver { arrow, sparse_lu };
 inline constexpr double kLineRhoInfinity = 0.8;
 /// Default Newton tolerance (scaled residual) of a time-domain case with lines (1e-8
 /// without lines). A line's force rows are measured by its reference tension T_ref, so 1e-6
-/// leaves ~1 N unbalanced at a node of a line at 1 MN; on the OC3 benchmark it moves the
-/// fairlead tension amplitude by 8e-7 of itself against 1e-10, and a tighter tolerance only
-/// makes the touchdown rows iterate (docs/validation.md, mooring lines).
+/// leaves ~1 N unbalanced at a node of a line at 1 MN; a tighter tolerance only makes the
+/// touchdown rows iterate (its effect on tensions: docs/validation.md, mooring lines).
 inline constexpr double kLineNewtonTolerance = 1e-6;
 
 struct Analysis {
@@ -283,7 +283,7 @@ struct Analysis {
   double duration_s = 0.0;
   double time_step_s = 0.0;
   double ramp_s = 0.0;
-  double output_interval_s = 0.0;  ///< 0: every step
+  double output_interval_s = 0.0;  ///< 0: every step (output_interval_s(Analysis))
   Interaction interaction = Interaction::combined;
   WaveDrift wave_drift = WaveDrift::none;
   // decay
@@ -299,6 +299,12 @@ struct Analysis {
   NewtonSolver newton_solver = NewtonSolver::arrow;
   core::SourceLocation where;
 };
+
+/// The interval between recorded samples (s): output_interval_s, or every step when it is 0
+/// (the one place this default is written).
+inline double output_interval_s(const Analysis& a) {
+  return a.output_interval_s > 0.0 ? a.output_interval_s : a.time_step_s;
+}
 
 // ---------------------------------------------------------------- the case
 struct Case {

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-namespace floatsweep::post {
+namespace floatsweep::engine::post {
 
 namespace {
 
@@ -130,4 +130,4 @@ core::Spectrum welch_spectrum(std::span<const double> x, double dt_s, WelchOptio
   return result;
 }
 
-}  // namespace floatsweep::post
+}  // namespace floatsweep::engine::post

@@ -7,7 +7,7 @@
 
 #include "engine/core/results.hpp"
 
-namespace floatsweep::post {
+namespace floatsweep::engine::post {
 
 /// Options of welch_spectrum.
 struct WelchOptions {
@@ -39,4 +39,4 @@ core::Spectrum welch_spectrum(std::span<const double> x, double dt_s, WelchOptio
 /// fftw_plan_* or fftw_destroy_plan must hold it; fftw_execute needs no lock.
 std::mutex& fftw_planner_mutex();
 
-}  // namespace floatsweep::post
+}  // namespace floatsweep::engine::post

@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace floatsweep::post {
+namespace floatsweep::engine::post {
 
 namespace {
 
@@ -93,4 +93,4 @@ double rayleigh_mpm(const core::Statistics& s, double duration_s) {
   return s.mean + s.std * std::sqrt(2.0 * std::log(duration_s / tz));
 }
 
-}  // namespace floatsweep::post
+}  // namespace floatsweep::engine::post

@@ -7,7 +7,7 @@
 
 #include "engine/core/results.hpp"
 
-namespace floatsweep::post {
+namespace floatsweep::engine::post {
 
 /// Statistics of a uniformly sampled signal `x` (any units; sample interval `dt_s` in s).
 ///
@@ -29,4 +29,4 @@ core::Statistics compute_statistics(std::span<const double> x, double dt_s);
 /// Returns 0 when it is undefined: Tz not finite or <= 0, or duration_s not finite or < Tz.
 double rayleigh_mpm(const core::Statistics& s, double duration_s);
 
-}  // namespace floatsweep::post
+}  // namespace floatsweep::engine::post

@@ -1,5 +1,5 @@
 #pragma once
-// The arrow structure of the coupled Newton matrix (theory-notes section 4): the bodies'
+// The arrow structure of the coupled Newton matrix (docs/theory.md section 5): the bodies'
 // coordinates first, a dense block, then one banded block per line that couples to the
 // bodies only through its end connections and never to another line:
 //

@@ -19,9 +19,9 @@ inline void subtract_scaled(double* __restrict y, const double* __restrict x, do
 
 // The blocked solve (BandSolveAids). Each substitution is a chain of dependent updates of
 // only 14 to 20 rows: in memory, a column's loads wait for the previous column's stores (a
-// vector load over two earlier stores is not forwarded from the store buffer), and loops of
-// a fixed, padded width in memory gained only 3 %. Here the rows a column touches stay in
-// registers, 4 to a block, in a window moving by a block every 4 columns: twice as fast. The
+// vector load over two earlier stores is not forwarded from the store buffer), which loops
+// of a fixed, padded width in memory do not avoid. Here the rows a column touches stay in
+// registers, 4 to a block, in a window moving by a block every 4 columns. The
 // window's other rows get zero coefficients, b - 0 x: unchanged (for a finite x).
 // GCC's (and clang's) vector extension: one ymm register in the AVX2 clone, two xmm in the
 // baseline.

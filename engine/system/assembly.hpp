@@ -59,29 +59,4 @@ class Assembly {
   std::vector<char> block_tangent_;  ///< one flag per line block
 };
 
-/// A part of the model that contributes forces: a body, a spring, a line ...
-class Component {
- public:
-  virtual ~Component() = default;
-  virtual const std::string& name() const = 0;
-  virtual void assemble(const State& s, Assembly& out) const = 0;
-
-  // A component with memory (radiation convolution, a wave record's clock ...) keeps it
-  // through these calls of the time integrator; most components have none.
-
-  /// The converged state at the start of a time-domain run (t = 0, at rest or offset).
-  virtual void start(double /*t_s*/, const core::VecX& /*q*/, const core::VecX& /*v*/) {}
-  /// Before the Newton iterations of the step from t_n_s to t_n_s + h_s; the residual of
-  /// that step is evaluated at t_n + (1 - alpha_f) h (time/generalized_alpha.hpp).
-  virtual void begin_step(double /*t_n_s*/, double /*h_s*/, double /*alpha_f*/) {}
-  /// After the time integrator's own predictor of the step from t_n_s (size h_s, residual
-  /// at t_n + (1 - alpha_f) h, where the loads' ramp is `ramp`): a component may replace the
-  /// prediction q of unknowns it knows better than their Taylor series (a line end tied to
-  /// its target by a stiff spring). q_n: the state at t_n.
-  virtual void predict(double /*t_n_s*/, double /*h_s*/, double /*alpha_f*/, double /*ramp*/,
-                       const core::VecX& /*q_n*/, core::VecX& /*q*/) {}
-  /// After the step converged, with the state at its end.
-  virtual void end_step(double /*t_s*/, const core::VecX& /*q*/, const core::VecX& /*v*/) {}
-};
-
 }  // namespace floatsweep::engine::system

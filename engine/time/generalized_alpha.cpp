@@ -17,7 +17,7 @@ namespace {
 constexpr double kRoundOffStep = 1e-14;
 
 // Newmark's rates of q and the alpha points where the residual is evaluated, in one pass
-// over the unknowns (five separate vector expressions cost 7 % of a line run).
+// over the unknowns (one pass through memory instead of five vector expressions).
 FLOATSWEEP_VECTOR_CLONES void alpha_points(const AlphaCoefficients& c, double h,
                                            const core::VecX& q_n, const core::VecX& v_n,
                                            const core::VecX& a_n, const core::VecX& q,
@@ -98,7 +98,7 @@ double relative_increment(const core::VecX& dq, const core::VecX& magnitude, con
   return (dq.cwiseAbs().array() / (magnitude + q.cwiseAbs() + moved.cwiseAbs()).array()).maxCoeff();
 }
 
-GeneralizedAlpha::GeneralizedAlpha(system::System& sys, StepperOptions options)
+GeneralizedAlpha::GeneralizedAlpha(build::System& sys, StepperOptions options)
     : sys_(sys),
       options_(options),
       c_(AlphaCoefficients::from_rho_infinity(options.rho_infinity)),
@@ -184,12 +184,13 @@ int GeneralizedAlpha::step(Kinematics& s, double h) {
   const core::VecX &q_n = q_n_, &v_n = v_n_, &a_n = a_n_;
   const double t_f = s.t_s + (1.0 - af) * h;
   const double ramp = loads::ramp_factor(t_f, options_.ramp_s);
-  sys_.begin_step(s.t_s, h, af);
+  const system::StepContext step{s.t_s, h, af, ramp};
+  sys_.begin_step(step);
   // Predictor: the Taylor series to the second derivative, and for the bodies to the third,
   // the jerk from the last step (a better start saves Newton iterations; it does not change
   // the converged step). The lines' unknowns carry the high frequencies that rho_inf < 1
-  // damps: their jerk from one step's difference re-excites them in the prediction (on the
-  // OC3 benchmark 6 % more Newton iterations with it than without).
+  // damps: their jerk from one step's difference re-excites them in the prediction
+  // (docs/theory.md section 7).
   core::VecX& q = q_;
   q = q_n + h * v_n + 0.5 * h * h * a_n;
   if (a_previous_.size() == q.size() && previous_h_ == h) {
@@ -205,7 +206,7 @@ int GeneralizedAlpha::step(Kinematics& s, double h) {
       if (algebraic_[i]) q(k) = 2.0 * q_n(k) - q_previous_(k);
     }
   }
-  sys_.predict(s.t_s, h, af, ramp, q_n, q);
+  sys_.predict(step, q_n, q);
   core::VecX &v = v_, &a = a_, &q_f = q_f_, &v_f = v_f_, &a_m = a_m_;
   for (core::VecX* x : {&v, &a, &q_f, &v_f, &a_m}) x->resize(q.size());
   const double dv_dq = gamma / (beta * h), da_dq = 1.0 / (beta * h * h);
@@ -241,9 +242,8 @@ int GeneralizedAlpha::step(Kinematics& s, double h) {
     }
     // Converged, or the increments have reached round-off and cannot improve the residual.
     // The predictor itself is never accepted: an extrapolation that happens to land within
-    // the tolerance errs the same way step after step (on the OC3 benchmark it biased the
-    // tension amplitude by 5e-4 at 1e-6; one correction leaves 8e-7, at no extra cost since
-    // the next steps start closer).
+    // the tolerance errs the same way step after step, a bias one correction removes at no
+    // extra cost, since the next steps start closer (docs/theory.md section 7).
     if ((residual <= options_.tolerance && it > 0) || last_step() < kRoundOffStep) {
       a_previous_ = s.a;
       q_previous_ = s.q;

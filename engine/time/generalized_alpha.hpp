@@ -16,9 +16,9 @@
 #include <functional>
 #include <string>
 
+#include "engine/build/system.hpp"
 #include "engine/core/types.hpp"
 #include "engine/solve/linear_solver.hpp"
-#include "engine/system/system.hpp"
 
 namespace floatsweep::engine::time {
 
@@ -75,7 +75,7 @@ struct Kinematics {
 
 class GeneralizedAlpha {
  public:
-  GeneralizedAlpha(system::System& sys, StepperOptions options);
+  GeneralizedAlpha(build::System& sys, StepperOptions options);
 
   /// Acceleration consistent with (q, v) at t: solves M a = -R(q, v, 0, t).
   /// Throws core::NumericalError if the mass matrix is singular.
@@ -96,7 +96,7 @@ class GeneralizedAlpha {
   double solve_seconds() const { return solve_s_; }
 
  private:
-  system::System& sys_;
+  build::System& sys_;
   StepperOptions options_;
   AlphaCoefficients c_;
   /// The Newton matrix c_m M + c_c C + K, without the couplings `partitioned` drops.

@@ -17,6 +17,16 @@ std::uint64_t fnv1a64(std::string_view text) {
   return h;
 }
 
+std::string case_id_from_name(const std::string& name) {
+  std::string id = name;
+  for (char& ch : id) {
+    const bool ok = (ch >= 'a' && ch <= 'z') || (ch >= 'A' && ch <= 'Z') ||
+                    (ch >= '0' && ch <= '9') || ch == '.' || ch == '_' || ch == '-';
+    if (!ok) ch = '-';
+  }
+  return id.empty() ? std::string("case") : id;
+}
+
 std::string canonical_number(double value) {
   constexpr double kExact = 9007199254740992.0;  // 2^53: every whole double below is exact
   if (value == std::floor(value) && std::fabs(value) < kExact)

@@ -12,6 +12,10 @@
 
 namespace floatsweep::scheduler {
 
+/// Case id of a single run: the case name with anything but [A-Za-z0-9._-] replaced by '-'
+/// ("case" for an empty name).
+std::string case_id_from_name(const std::string& name);
+
 /// 64-bit FNV-1a of the bytes of `text`.
 std::uint64_t fnv1a64(std::string_view text);
 

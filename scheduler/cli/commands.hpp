@@ -1,5 +1,5 @@
 #pragma once
-// The sub-commands of `floatsweep` (../shared/docs/case-format.md, "Command line").
+// The sub-commands of `floatsweep` (docs/usage.md).
 
 #include <string>
 #include <vector>

@@ -4,14 +4,16 @@
 #include <cstdio>
 #include <iostream>
 
+#include "engine/analysis/run_case.hpp"
 #include "engine/core/errors.hpp"
 #include "io/case_reader.hpp"
+#include "io/hydro_library.hpp"
 #include "io/json_writer.hpp"
 #include "io/results_writer.hpp"
+#include "scheduler/campaign/case_id.hpp"
 #include "scheduler/cli/commands.hpp"
 #include "scheduler/cli/exit_codes.hpp"
 #include "scheduler/cli/progress.hpp"
-#include "scheduler/run_case.hpp"
 
 namespace floatsweep::scheduler::cli {
 namespace {
@@ -22,7 +24,7 @@ long peak_rss_kib() {
   return usage.ru_maxrss;  // KiB on Linux
 }
 
-void print_profile(const model::Case& c, const RunTiming& t, double write_s) {
+void print_profile(const model::Case& c, const engine::analysis::RunTiming& t, double write_s) {
   io::JsonWriter j;
   j.begin_object();
   j.key("case").string(c.name);
@@ -49,9 +51,10 @@ void print_profile(const model::Case& c, const RunTiming& t, double write_s) {
 int run_command(const RunArgs& args) {
   const model::Case c = io::read_case(args.case_path);
   ProgressMeter meter(c.name, args.quiet);
-  RunOptions options;
+  engine::analysis::RunOptions options;
   options.progress = [&](double t, double t_end) { meter.update(t, t_end); };
-  RunOutcome outcome = run_case(c, options);
+  engine::analysis::RunOutcome outcome =
+      engine::analysis::run_case(c, io::load_hydro(c), case_id_from_name(c.name), options);
   for (const auto& n : outcome.statics.neutral) {
     if (!args.quiet)
       std::cerr << "floatsweep: note: " << n << " has no restoring; held at "

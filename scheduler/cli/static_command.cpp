@@ -4,12 +4,12 @@
 #include <numbers>
 
 #include "engine/analysis/statics.hpp"
-#include "engine/system/system.hpp"
+#include "engine/build/build_system.hpp"
 #include "io/case_reader.hpp"
+#include "io/hydro_library.hpp"
 #include "io/json_writer.hpp"
 #include "scheduler/cli/commands.hpp"
 #include "scheduler/cli/exit_codes.hpp"
-#include "scheduler/load_hydro.hpp"
 
 namespace floatsweep::scheduler::cli {
 namespace {
@@ -25,7 +25,7 @@ core::Vec6 position_in_degrees(const core::VecX& q, int offset) {
 
 int static_command(const std::string& case_path, bool json) {
   const model::Case c = io::read_case(case_path);
-  const engine::system::System sys = scheduler::build_case_system(c);
+  const engine::build::System sys = engine::build::build_system(c, io::load_hydro(c));
   const auto result = engine::analysis::solve_statics(sys, sys.initial_q());
   const core::VecX zero = core::VecX::Zero(sys.size());
   if (json) {

@@ -2,12 +2,13 @@
 #include <iostream>
 #include <string>
 
+#include "engine/build/build_system.hpp"
 #include "io/case_reader.hpp"
+#include "io/hydro_library.hpp"
 #include "scheduler/campaign/campaign_reader.hpp"
 #include "scheduler/campaign/expand.hpp"
 #include "scheduler/cli/commands.hpp"
 #include "scheduler/cli/exit_codes.hpp"
-#include "scheduler/load_hydro.hpp"
 
 namespace floatsweep::scheduler::cli {
 namespace {
@@ -52,7 +53,7 @@ int validate_command(const std::string& path) {
   const model::Case c = io::read_case(path);
   // Also refuse what this version cannot run, so that `validate` never passes a case `run`
   // would reject.
-  const auto sys = build_case_system(c);
+  const auto sys = engine::build::build_system(c, io::load_hydro(c));
   std::cout << path << ": ok (" << c.bodies.size() << " bodies, " << c.connections.size()
             << " connections, " << c.lines.size() << " lines, " << sys.size() << " unknowns)\n";
   return kOk;

@@ -20,7 +20,7 @@ TableValues table_values(const core::Statistics& s, double duration_s) {
   // rayleigh_mpm gives 0 when undefined; a table holds NaN there, which plots as a gap.
   const bool defined =
       std::isfinite(tz) && tz > 0.0 && std::isfinite(duration_s) && duration_s >= tz;
-  return {s.mean, s.std, s.min, s.max, defined ? post::rayleigh_mpm(s, duration_s) : kNaN};
+  return {s.mean, s.std, s.min, s.max, defined ? engine::post::rayleigh_mpm(s, duration_s) : kNaN};
 }
 
 double duration_of(const std::vector<double>& time_s) {

@@ -6,9 +6,10 @@
 #include <chrono>
 #include <new>
 
+#include "engine/analysis/run_case.hpp"
 #include "engine/core/errors.hpp"
 #include "io/case_reader.hpp"
-#include "scheduler/run_case.hpp"
+#include "io/hydro_library.hpp"
 
 namespace floatsweep::scheduler {
 namespace {
@@ -39,13 +40,13 @@ core::CaseResults run_task(const CaseTask& task, const TaskOptions& options) {
   core::CaseResults out;
   try {
     const model::Case c = io::parse_case(task.yaml, task.label, task.base_dir);
-    RunOptions run_options;
+    engine::analysis::RunOptions run_options;
     if (options.cancel) {
       run_options.progress = [cancel = options.cancel](double, double) {
         if (cancel->load()) throw TaskCancelled{};
       };
     }
-    out = run_case(c, run_options).results;
+    out = engine::analysis::run_case(c, io::load_hydro(c), task.id, run_options).results;
   } catch (const core::Error& e) {
     out = failed(task, e.what());
   } catch (const std::bad_alloc&) {

@@ -93,7 +93,7 @@ void radiation(benchmark::State& state) {
   memory.start(Eigen::VectorXd::Zero(n));
   const Eigen::VectorXd nu = Eigen::VectorXd::Random(n);
   for (auto _ : state) {
-    memory.begin_step(0.5);
+    memory.begin_step(k.dt_s, 0.5);
     benchmark::DoNotOptimize(memory.force(nu).data());
     memory.end_step(nu);
   }

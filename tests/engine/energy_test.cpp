@@ -8,7 +8,7 @@
 
 #include "engine/bodies/kinematics.hpp"
 #include "engine/bodies/rigid_body.hpp"
-#include "engine/system/system.hpp"
+#include "engine/build/build_system.hpp"
 #include "engine/time/generalized_alpha.hpp"
 #include "tests/engine/case_text.hpp"
 
@@ -18,7 +18,7 @@ namespace {
 
 // Total energy (J): kinetic + springs + gravity (weight at the cog, buoyancy m g at the
 // reference point) + the linear restoring matrix on q - q0.
-double total_energy(const fs::model::Case& c, const fs::engine::system::System& sys,
+double total_energy(const fs::model::Case& c, const fs::engine::build::System& sys,
                     const fs::core::VecX& q, const fs::core::VecX& v) {
   double e = 0.0;
   for (std::size_t i = 0; i < sys.bodies().size(); ++i) {
@@ -43,7 +43,7 @@ double total_energy(const fs::model::Case& c, const fs::engine::system::System& 
 // zero is arbitrary, so E(0) itself is no yardstick).
 double energy_drift(const std::string& yaml, const fs::core::VecX& v0, double h, double t_end) {
   const auto c = fs::testing::case_from_yaml(yaml);
-  auto sys = fs::engine::system::build_system(c);
+  auto sys = fs::engine::build::build_system(c);
   fs::engine::time::StepperOptions opt;
   opt.tolerance = 1e-12;
   opt.max_iterations = 50;

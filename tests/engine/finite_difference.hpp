@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "engine/system/system.hpp"
+#include "engine/build/build_system.hpp"
 
 namespace floatsweep::testing {
 
@@ -12,7 +12,7 @@ namespace floatsweep::testing {
 enum class Wrt { q = 0, v = 1, a = 2 };
 
 /// The residual at (q, v, a): at t = 3 s with the loads fully ramped in, or in statics.
-inline core::VecX residual(const engine::system::System& sys, const core::VecX& q,
+inline core::VecX residual(const engine::build::System& sys, const core::VecX& q,
                            const core::VecX& v, const core::VecX& a, bool statics = false) {
   engine::system::Assembly out = sys.make_assembly();
   out.reset(false);
@@ -21,7 +21,7 @@ inline core::VecX residual(const engine::system::System& sys, const core::VecX& 
 }
 
 /// dR/d(wrt) by central differences, relative step 1e-6.
-inline core::MatX central_difference(const engine::system::System& sys, const core::VecX& q,
+inline core::MatX central_difference(const engine::build::System& sys, const core::VecX& q,
                                      const core::VecX& v, const core::VecX& a, Wrt wrt,
                                      bool statics = false) {
   const int n = sys.size();

@@ -6,8 +6,8 @@
 #include <cmath>
 
 #include "engine/analysis/statics.hpp"
+#include "engine/build/build_system.hpp"
 #include "engine/hydro/hull_loads.hpp"
-#include "engine/system/system.hpp"
 
 namespace fh = floatsweep::engine::hydro;
 namespace fm = floatsweep::model;
@@ -109,7 +109,7 @@ TEST(HullLoads, CurrentOffsetsAMooredHullByForceOverStiffness) {
   b.stiffness(0, 0) = 2.0e5;
   c.bodies.push_back(b);
   c.analysis.type = fm::AnalysisType::statics;
-  auto sys = floatsweep::engine::system::build_system(c);
+  auto sys = floatsweep::engine::build::build_system(c);
   const auto eq = floatsweep::engine::analysis::solve_statics(sys, sys.initial_q());
   const double force = 0.5 * 1025.0 * 1.44 * 0.9 * 310.0 * 18.0;
   EXPECT_NEAR(eq.q(0), force / 2.0e5, 1e-9 * force / 2.0e5);

@@ -14,9 +14,9 @@
 
 #include "engine/analysis/statics.hpp"
 #include "engine/bodies/kinematics.hpp"
+#include "engine/build/build_system.hpp"
 #include "engine/hydro/hull_loads.hpp"
 #include "engine/hydro/morison_strips.hpp"
-#include "engine/system/system.hpp"
 #include "tests/engine/case_text.hpp"
 
 namespace fs = floatsweep;
@@ -259,7 +259,7 @@ TEST(HydroMorisonStrips, StaticsSeeTheCurrentLoad) {
       "    fixed_dofs: [heave, roll, pitch, yaw]\n    stiffness: [4.0e4, 6.0e4, 0, 0, 0, 0]\n", "",
       "{type: static}"));
   ASSERT_EQ(c.bodies[0].current.strips.size(), 3u);
-  const auto sys = fs::engine::system::build_system(c);
+  const auto sys = fs::engine::build::build_system(c);
   const auto eq = fs::engine::analysis::solve_statics(sys, sys.initial_q());
   double f = 0.0;
   for (const auto& s : c.bodies[0].current.strips) {

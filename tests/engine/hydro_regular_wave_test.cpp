@@ -13,13 +13,14 @@
 #include <numbers>
 
 #include "engine/analysis/recorder.hpp"
+#include "engine/analysis/run_case.hpp"
 #include "engine/analysis/statics.hpp"
 #include "engine/analysis/time_domain.hpp"
 #include "engine/bodies/rigid_body.hpp"
+#include "engine/build/build_system.hpp"
 #include "engine/hydro/hydro_interpolation.hpp"
+#include "io/hydro_library.hpp"
 #include "io/wamit_reader.hpp"
-#include "scheduler/load_hydro.hpp"
-#include "scheduler/run_case.hpp"
 #include "tests/engine/case_text.hpp"
 
 namespace fs = floatsweep;
@@ -64,8 +65,8 @@ struct Outcome {
 // Runs the case and solves the frequency-domain problem for its free coordinates.
 Outcome compare(const std::string& yaml, double period, double height) {
   const auto c = fs::testing::case_from_yaml(yaml);
-  const auto library = fs::scheduler::load_hydro(c);
-  auto sys = fs::engine::system::build_system(c, library);
+  const auto library = fs::io::load_hydro(c);
+  auto sys = fs::engine::build::build_system(c, library);
   const auto eq = fs::engine::analysis::solve_statics(sys, sys.initial_q());
   fs::engine::analysis::Recorder rec(sys);
   const auto run = fs::engine::analysis::run_time_domain(sys, c.analysis, eq.q, rec);
@@ -161,9 +162,12 @@ TEST(RegularWaves, Oc3SparTurnedWithTheWavesRespondsTheSame) {
   std::string turned = spar_case(12.0, 0.12);
   turned.replace(turned.find("heading: 0}"), 11, "heading: 90}");
   turned.replace(turned.find("    stiffness"), 0, "    position: [0, 0, 0, 0, 0, 90]\n");
-  const auto a =
-      floatsweep::scheduler::run_case(fs::testing::case_from_yaml(spar_case(12.0, 0.12)));
-  const auto b = floatsweep::scheduler::run_case(fs::testing::case_from_yaml(turned));
+  auto run = [](const std::string& yaml) {
+    const auto c = fs::testing::case_from_yaml(yaml);
+    return fs::engine::analysis::run_case(c, fs::io::load_hydro(c), "case");
+  };
+  const auto a = run(spar_case(12.0, 0.12));
+  const auto b = run(turned);
   auto stat = [](const auto& out, const std::string& name) {
     for (const auto& c : out.results.channels)
       if (c.name == name) return c.statistics;
@@ -186,12 +190,12 @@ TEST(RegularWaves, Oc3SparTurnedWithTheWavesRespondsTheSame) {
 TEST(RegularWaves, YardstickCountsTheWaveForceAndTheAddedInertiaApart) {
   if (!have(kData + "/oc3_hywind_spar/spar")) GTEST_SKIP() << "shared data not found at " << kData;
   const auto c = fs::testing::case_from_yaml(spar_case(10.0, 0.1));
-  const auto library = fs::scheduler::load_hydro(c);
-  auto sys = fs::engine::system::build_system(c, library);
+  const auto library = fs::io::load_hydro(c);
+  auto sys = fs::engine::build::build_system(c, library);
   const int n = sys.size();
   const fs::core::VecX q = sys.initial_q(), zero = fs::core::VecX::Zero(n);
   const double t = 400.0;  // past the ramp: the full wave force
-  sys.start(t, q, zero);
+  sys.start({t, 0.0, 0.0, 1.0}, q, zero);
   fs::engine::system::Assembly at_rest = sys.make_assembly();
   at_rest.reset(true);
   sys.assemble({q, zero, zero, t, 1.0, false}, at_rest);

@@ -10,7 +10,8 @@
 #include "engine/analysis/recorder.hpp"
 #include "engine/analysis/statics.hpp"
 #include "engine/analysis/time_domain.hpp"
-#include "scheduler/load_hydro.hpp"
+#include "engine/build/build_system.hpp"
+#include "io/hydro_library.hpp"
 #include "tests/engine/case_text.hpp"
 
 namespace fs = floatsweep;
@@ -20,7 +21,7 @@ namespace {
 // Every recorded dataset (motions in m and rad, tensions in N), one vector each.
 std::vector<std::vector<double>> run(const std::string& yaml, long* iterations = nullptr) {
   const auto c = fs::testing::case_from_yaml(yaml);
-  auto sys = fs::engine::system::build_system(c, fs::scheduler::load_hydro(c));
+  auto sys = fs::engine::build::build_system(c, fs::io::load_hydro(c));
   const auto eq = fs::engine::analysis::solve_statics(sys, sys.initial_q());
   fs::engine::analysis::Recorder rec(sys);
   const auto start = c.analysis.type == fs::model::AnalysisType::decay

@@ -10,6 +10,7 @@
 #include "engine/analysis/recorder.hpp"
 #include "engine/analysis/statics.hpp"
 #include "engine/analysis/time_domain.hpp"
+#include "engine/build/build_system.hpp"
 #include "tests/engine/case_text.hpp"
 
 namespace fs = floatsweep;
@@ -61,7 +62,7 @@ TEST(LargeYaw, StaticEquilibriumMatchesHandGeometry) {
   ASSERT_GT(psi_ref, 1.4);  // a large angle: over 80 degrees
 
   const auto c = fs::testing::case_from_yaml(yaw_case(moment, "{type: static}"));
-  auto sys = fs::engine::system::build_system(c);
+  auto sys = fs::engine::build::build_system(c);
   const auto eq = fs::engine::analysis::solve_statics(sys, sys.initial_q());
   EXPECT_NEAR(eq.q(5), psi_ref, 1e-9);
 }
@@ -71,7 +72,7 @@ TEST(LargeYaw, NinetyDegreeDecayKeepsThePointOnTheBody) {
   // body back through zero. The recorded tension must be the hand geometry's at every yaw.
   const auto c = fs::testing::case_from_yaml(yaw_case(
       0.0, "{type: decay, body: b, dof: yaw, offset: 90, duration: 400, time_step: 0.05}"));
-  auto sys = fs::engine::system::build_system(c);
+  auto sys = fs::engine::build::build_system(c);
   const auto eq = fs::engine::analysis::solve_statics(sys, sys.initial_q());
   fs::engine::analysis::Recorder rec(sys);
   const auto run = fs::engine::analysis::run_time_domain(

@@ -14,9 +14,9 @@
 #include <vector>
 
 #include "engine/analysis/statics.hpp"
+#include "engine/build/build_system.hpp"
 #include "engine/environment/current_profile.hpp"
 #include "engine/environment/wave_kinematics.hpp"
-#include "engine/system/system.hpp"
 #include "tests/engine/case_text.hpp"
 #include "tests/engine/simulation.hpp"
 
@@ -38,7 +38,7 @@ lines:
     attachments: [{node: 10, mass: 8000, weight_in_water: 6.0e4}]
 analysis: {type: static}
 )");
-  const auto sys = fs::engine::system::build_system(c);
+  const auto sys = fs::engine::build::build_system(c);
   const auto eq = fs::engine::analysis::solve_statics(sys, sys.initial_q());
   const auto* line = sys.lines().front();
   const double total = 250.0 * 420.0 + 6.0e4;  // N
@@ -225,7 +225,7 @@ lines:
     attachments: [{node: 7, mass: 3000, weight_in_water: 2.0e4, cd: 1.2, area: 4.0}]
 analysis: {type: static}
 )");
-  const auto sys = fs::engine::system::build_system(c);
+  const auto sys = fs::engine::build::build_system(c);
   const auto eq = fs::engine::analysis::solve_statics(sys, sys.initial_q());
   const auto* line = sys.lines().front();
   const fs::core::Vec3 total = line->force_a(eq.q) + line->force_b(eq.q);
@@ -270,8 +270,8 @@ lines:
   const auto with = fs::testing::case_from_yaml(
       text("    attachments: [{node: 6, mass: 2000, added_mass: 1500, cd: 1.0, area: 3.0}]\n"));
   const auto without = fs::testing::case_from_yaml(text(""));
-  auto sys_with = fs::engine::system::build_system(with);
-  auto sys_without = fs::engine::system::build_system(without);
+  auto sys_with = fs::engine::build::build_system(with);
+  auto sys_without = fs::engine::build::build_system(without);
   const fs::engine::environment::WaveField waves =
       fs::engine::environment::make_wave_field(with.environment);
   const fs::core::VecX q = sys_with.initial_q();
@@ -291,10 +291,11 @@ lines:
       a(row + 2 * i) = kin.acceleration(i);
     }
     fs::core::VecX r[2];
-    fs::engine::system::System* systems[2] = {&sys_with, &sys_without};
+    fs::engine::build::System* systems[2] = {&sys_with, &sys_without};
     for (int k = 0; k < 2; ++k) {
-      systems[k]->start(t_n, q, zero);
-      systems[k]->begin_step(t_n, h, af);
+      // no ramp in this case: the waves act in full
+      systems[k]->start({t_n, 0.0, 0.0, 1.0}, q, zero);
+      systems[k]->begin_step({t_n, h, af, 1.0});
       fs::engine::system::Assembly out = systems[k]->make_assembly();
       out.reset(false);
       systems[k]->assemble({q, v, a, t_f, 1.0, false}, out);

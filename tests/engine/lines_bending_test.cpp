@@ -12,8 +12,8 @@
 #include <vector>
 
 #include "engine/analysis/statics.hpp"
+#include "engine/build/build_system.hpp"
 #include "engine/lines/line_component.hpp"
-#include "engine/system/system.hpp"
 #include "tests/engine/case_text.hpp"
 
 namespace fs = floatsweep;
@@ -128,7 +128,7 @@ lines:
 analysis: {type: static}
 )";
   const auto c = fs::testing::case_from_yaml(yaml);
-  const auto sys = fs::engine::system::build_system(c);
+  const auto sys = fs::engine::build::build_system(c);
   // 1e-8: the body's surge row cannot do better than its end spring (1e3 EA / L_e, up to
   // 4e13 N/m) times the last digit of its 100 m coordinate, some 1e-9 of the 1e6 N pull
   fs::engine::analysis::StaticOptions options;

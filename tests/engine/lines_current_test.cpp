@@ -12,7 +12,7 @@
 #include <cstdio>
 
 #include "engine/analysis/statics.hpp"
-#include "engine/system/system.hpp"
+#include "engine/build/build_system.hpp"
 #include "tests/engine/case_text.hpp"
 #include "tests/engine/simulation.hpp"
 
@@ -41,7 +41,7 @@ lines:
 }
 
 TEST(LinesCurrent, TautRiserCarriesTheMorisonDragOfAUniformCurrent) {
-  const auto sys = fs::engine::system::build_system(fs::testing::case_from_yaml(riser(20)));
+  const auto sys = fs::engine::build::build_system(fs::testing::case_from_yaml(riser(20)));
   const auto eq = fs::engine::analysis::solve_statics(sys, sys.initial_q());
   const auto* line = sys.lines().front();
   const double q_drag = 0.5 * kRho * kD * kCd * kU * kU;  // N per m of unstretched length

@@ -27,9 +27,10 @@
 #include "engine/analysis/recorder.hpp"
 #include "engine/analysis/statics.hpp"
 #include "engine/analysis/time_domain.hpp"
+#include "engine/build/build_system.hpp"
 #include "engine/lines/line_component.hpp"
 #include "engine/lines/rod_element.hpp"
-#include "engine/system/system.hpp"
+#include "engine/loads/applied_load.hpp"
 #include "engine/time/generalized_alpha.hpp"
 #include "tests/engine/case_text.hpp"
 
@@ -193,7 +194,7 @@ fs::engine::time::StepperOptions stepper_options(const fs::model::Analysis& a) {
 // Integrates from (q0, v0) with step h to t_end as run_time_domain does, calling each(state)
 // after every step.
 fs::engine::time::Kinematics simulate(
-    fs::engine::system::System& sys, fs::engine::time::StepperOptions opt, const VecX& q0,
+    fs::engine::build::System& sys, fs::engine::time::StepperOptions opt, const VecX& q0,
     const VecX& v0, double h, double t_end,
     const std::function<void(const fs::engine::time::Kinematics&)>& each = {}) {
   fs::engine::time::GeneralizedAlpha stepper(sys, opt);
@@ -201,7 +202,7 @@ fs::engine::time::Kinematics simulate(
   s.q = q0;
   s.v = v0;
   s.t_s = 0.0;
-  sys.start(0.0, s.q, s.v);
+  sys.start({0.0, 0.0, 0.0, fs::engine::loads::ramp_factor(0.0, opt.ramp_s)}, s.q, s.v);
   s.a = stepper.initial_acceleration(s.q, s.v, 0.0);
   const long n = std::lround(t_end / h);
   for (long i = 1; i <= n; ++i) {
@@ -212,7 +213,7 @@ fs::engine::time::Kinematics simulate(
   return s;
 }
 
-fs::engine::analysis::StaticResult statics(const fs::engine::system::System& sys, double tol) {
+fs::engine::analysis::StaticResult statics(const fs::engine::build::System& sys, double tol) {
   fs::engine::analysis::StaticOptions so;
   so.tolerance = tol;
   return fs::engine::analysis::solve_statics(sys, sys.initial_q(), so);
@@ -270,7 +271,7 @@ DrivenResult run_driven(double rho_inf, double h, double t_end) {
   // Full Newton to 1e-9 (it lands far below). A tighter tolerance is out of reach at the
   // finest step: the round-off of the inertia terms grows as 1 / dt^2 (2e-10 at 2.5 ms).
   const auto c = fs::testing::case_from_yaml(driven_rope_case(rho_inf, 1e-9, false, "arrow"));
-  auto sys = fs::engine::system::build_system(c);
+  auto sys = fs::engine::build::build_system(c);
   const auto eq = statics(sys, 1e-12);
   const auto& line = *sys.lines().front();
   const int mid = line.elements() / 2;
@@ -405,7 +406,7 @@ EnergyRun run_energy(double rho_inf, double h, double t_end) {
   const std::string csv = drive_csv();
   const auto c = fs::testing::case_from_yaml(swinging_chain_case(rho_inf, csv));
   std::filesystem::remove(csv);
-  auto sys = fs::engine::system::build_system(c);
+  auto sys = fs::engine::build::build_system(c);
   const auto eq = statics(sys, 1e-12);
   const auto& line = *sys.lines().front();
   const Vec3 ref_a(0, 0, -50), ref_b(40, 0, -50), held_b(0, kDriveOffset, 0);
@@ -636,7 +637,7 @@ TEST(LinesDynamics, HangingChainPeriodsMatchBesselClosedForm) {
   const int elements = 20;
   const auto c = fs::testing::case_from_yaml(hanging_chain_case(ch, elements));
   for (int mode = 1; mode <= 2; ++mode) {
-    auto sys = fs::engine::system::build_system(c);
+    auto sys = fs::engine::build::build_system(c);
     // the foot's heave row: its end spring (2e10 N/m) times the round-off of the body's
     // coordinate leaves ~1e-8 of the 49 N foot load, so 1e-10 is out of reach
     const auto eq = statics(sys, 1e-8);
@@ -684,7 +685,7 @@ TEST(LinesDynamics, ArrowAndSparseLuGiveTheSameTensions) {
         driven_rope_case(0.8, 1e-10, false, k == 0 ? "arrow" : "sparse_lu"));
     ASSERT_EQ(c.analysis.newton_solver,
               k == 0 ? fs::model::NewtonSolver::arrow : fs::model::NewtonSolver::sparse_lu);
-    auto sys = fs::engine::system::build_system(c);
+    auto sys = fs::engine::build::build_system(c);
     fs::engine::analysis::StaticOptions so;
     so.tolerance = 1e-11;
     so.solver =

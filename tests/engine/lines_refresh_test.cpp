@@ -15,7 +15,7 @@
 #include "engine/analysis/recorder.hpp"
 #include "engine/analysis/statics.hpp"
 #include "engine/analysis/time_domain.hpp"
-#include "engine/system/system.hpp"
+#include "engine/build/build_system.hpp"
 #include "tests/engine/case_text.hpp"
 
 namespace fs = floatsweep;
@@ -54,7 +54,7 @@ struct Outcome {
 
 Outcome run(const std::string& newton) {
   const auto c = fs::testing::case_from_yaml(oc3_case(newton));
-  auto sys = fs::engine::system::build_system(c);
+  auto sys = fs::engine::build::build_system(c);
   fs::engine::analysis::StaticOptions so;
   so.tolerance = 1e-11;
   const auto eq = fs::engine::analysis::solve_statics(sys, sys.initial_q(), so);

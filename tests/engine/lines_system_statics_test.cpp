@@ -8,8 +8,8 @@
 #include <string>
 
 #include "engine/analysis/statics.hpp"
+#include "engine/build/build_system.hpp"
 #include "engine/lines/line_statics.hpp"
-#include "engine/system/system.hpp"
 #include "tests/engine/case_text.hpp"
 
 namespace fs = floatsweep;
@@ -81,7 +81,7 @@ struct Fairlead {
   double h, v, t, t_spring;
 };
 
-Fairlead fairlead(const fs::engine::system::System& sys, const fs::core::VecX& q) {
+Fairlead fairlead(const fs::engine::build::System& sys, const fs::core::VecX& q) {
   const auto* line = sys.lines().front();
   const fs::core::Vec3 f = line->force_b(q);
   return {std::hypot(f.x(), f.y()), -f.z(), line->tension_b(q), f.norm()};
@@ -106,7 +106,7 @@ void expect_oc3(const Fairlead& f, const ln::LineStaticsResult& ref, bool agains
 }
 
 TEST(LinesSystemStatics, Oc3LineBetweenFixedPointsMatchesSingleLineAndCatenary) {
-  const auto sys = fs::engine::system::build_system(fs::testing::case_from_yaml(anchored_case()));
+  const auto sys = fs::engine::build::build_system(fs::testing::case_from_yaml(anchored_case()));
   ASSERT_EQ(sys.size(), ln::line_unknown_count(20));
   const auto res = fs::engine::analysis::solve_statics(sys, sys.initial_q());
   const Fairlead f = fairlead(sys, res.q);
@@ -121,7 +121,7 @@ TEST(LinesSystemStatics, Oc3LineBetweenFixedPointsMatchesSingleLineAndCatenary) 
 }
 
 TEST(LinesSystemStatics, Oc3LineOnAFixedBodyGivesTheSameFairleadForces) {
-  const auto sys = fs::engine::system::build_system(fs::testing::case_from_yaml(body_case(false)));
+  const auto sys = fs::engine::build::build_system(fs::testing::case_from_yaml(body_case(false)));
   ASSERT_EQ(sys.size(), 6 + ln::line_unknown_count(20));
   const auto res = fs::engine::analysis::solve_statics(sys, sys.initial_q());
   const Fairlead f = fairlead(sys, res.q);
@@ -131,7 +131,7 @@ TEST(LinesSystemStatics, Oc3LineOnAFixedBodyGivesTheSameFairleadForces) {
 }
 
 TEST(LinesSystemStatics, BodyRestoringBalancesTheLineForce) {
-  const auto sys = fs::engine::system::build_system(fs::testing::case_from_yaml(body_case(true)));
+  const auto sys = fs::engine::build::build_system(fs::testing::case_from_yaml(body_case(true)));
   const auto res = fs::engine::analysis::solve_statics(sys, sys.initial_q());
   const double x = res.q(0);
   const Fairlead f = fairlead(sys, res.q);
@@ -167,7 +167,7 @@ std::string oc3_three_lines(double surge_m, int elements) {
 }
 
 double oc3_surge_force(double surge_m, int elements = 20) {
-  const auto sys = fs::engine::system::build_system(
+  const auto sys = fs::engine::build::build_system(
       fs::testing::case_from_yaml(oc3_three_lines(surge_m, elements)));
   const auto res = fs::engine::analysis::solve_statics(sys, sys.initial_q());
   double fx = 0.0;

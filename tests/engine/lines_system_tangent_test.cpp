@@ -11,7 +11,7 @@
 #include <string>
 
 #include "engine/bodies/kinematics.hpp"
-#include "engine/system/system.hpp"
+#include "engine/build/build_system.hpp"
 #include "tests/engine/case_text.hpp"
 #include "tests/engine/finite_difference.hpp"
 
@@ -60,7 +60,7 @@ std::string with_rotational_springs() {
 using fs::core::MatX;
 using fs::core::VecX;
 
-double tangent_error(const fs::engine::system::System& sys, const VecX& q, const VecX& v,
+double tangent_error(const fs::engine::build::System& sys, const VecX& q, const VecX& v,
                      const VecX& a, fs::testing::Wrt wrt, const MatX& analytic) {
   const MatX all = fs::testing::central_difference(sys, q, v, a, wrt);
   double worst = 0;
@@ -80,7 +80,7 @@ double tangent_error(const fs::engine::system::System& sys, const VecX& q, const
 }
 
 void check_tangents(const std::string& yaml, const char* label) {
-  const auto sys = fs::engine::system::build_system(fs::testing::case_from_yaml(yaml));
+  const auto sys = fs::engine::build::build_system(fs::testing::case_from_yaml(yaml));
   const int n = sys.size();
   ASSERT_EQ(n, 6 + 8 * 5 - 1);
   // a perturbed state away from the catenary start, moving
@@ -158,7 +158,7 @@ TEST(LinesSystemTangent, PartialEvaluationRefreshesOnlyTheMarkedLine) {
                "    end_a: {anchor: [-240, -60, -150]}\n"
                "    end_b: {body: buoy, point: [-9, -2, -20]}\n"
                "    segments: [{type: chain, length: 290, elements: 3}]\n");
-  const auto sys = fs::engine::system::build_system(fs::testing::case_from_yaml(text));
+  const auto sys = fs::engine::build::build_system(fs::testing::case_from_yaml(text));
   const int n = sys.size();
   ASSERT_EQ(sys.lines().size(), 2u);
   VecX q1 = sys.initial_q(), v = VecX::Zero(n), a = VecX::Zero(n);

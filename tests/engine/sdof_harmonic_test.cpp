@@ -12,6 +12,7 @@
 #include "engine/analysis/recorder.hpp"
 #include "engine/analysis/statics.hpp"
 #include "engine/analysis/time_domain.hpp"
+#include "engine/build/build_system.hpp"
 #include "tests/engine/case_text.hpp"
 
 namespace {
@@ -48,7 +49,7 @@ struct Series {
 
 Series simulate(double dt, double duration, double rho_inf, double ramp) {
   const auto c = floatsweep::testing::case_from_yaml(sdof_case(dt, duration, rho_inf, ramp));
-  auto sys = floatsweep::engine::system::build_system(c);
+  auto sys = floatsweep::engine::build::build_system(c);
   const auto eq = floatsweep::engine::analysis::solve_statics(sys, sys.initial_q());
   floatsweep::engine::analysis::Recorder rec(sys);
   const auto run = floatsweep::engine::analysis::run_time_domain(sys, c.analysis, eq.q, rec);

@@ -8,13 +8,13 @@
 #include "engine/analysis/recorder.hpp"
 #include "engine/analysis/statics.hpp"
 #include "engine/analysis/time_domain.hpp"
-#include "engine/system/system.hpp"
+#include "engine/build/build_system.hpp"
 
 namespace floatsweep::testing {
 
 struct Simulation {
   explicit Simulation(const model::Case& c)
-      : sys(engine::system::build_system(c)),
+      : sys(engine::build::build_system(c)),
         statics(engine::analysis::solve_statics(sys, sys.initial_q())),
         recorder(sys),
         run(engine::analysis::run_time_domain(sys, c.analysis, statics.q, recorder)) {}
@@ -29,7 +29,7 @@ struct Simulation {
   }
   const std::vector<double>& time_s() const { return recorder.time_s(); }
 
-  engine::system::System sys;
+  engine::build::System sys;
   engine::analysis::StaticResult statics;
   engine::analysis::Recorder recorder;
   engine::analysis::TimeDomainResult run;

@@ -3,7 +3,7 @@
 // stiffness terms are left out of K on purpose: they change Newton's rate, not the answer).
 #include <gtest/gtest.h>
 
-#include "engine/system/system.hpp"
+#include "engine/build/build_system.hpp"
 #include "tests/engine/case_text.hpp"
 #include "tests/engine/finite_difference.hpp"
 
@@ -44,14 +44,14 @@ using fs::core::MatX;
 using fs::core::VecX;
 
 // Relative error of an analytic tangent against central differences in one set of unknowns.
-double tangent_error(const fs::engine::system::System& sys, const VecX& q, const VecX& v,
+double tangent_error(const fs::engine::build::System& sys, const VecX& q, const VecX& v,
                      const VecX& a, fs::testing::Wrt wrt, const MatX& analytic) {
   return (fs::testing::central_difference(sys, q, v, a, wrt) - analytic).norm() / analytic.norm();
 }
 
 TEST(Tangent, MatchesFiniteDifferencesOfTheResidual) {
   const auto c = fs::testing::case_from_yaml(kTwoBodies);
-  const auto sys = fs::engine::system::build_system(c);
+  const auto sys = fs::engine::build::build_system(c);
   const int n = sys.size();
   VecX q = sys.initial_q();
   VecX v(n), a(n);

@@ -10,6 +10,7 @@
 #include "engine/analysis/recorder.hpp"
 #include "engine/analysis/statics.hpp"
 #include "engine/analysis/time_domain.hpp"
+#include "engine/build/build_system.hpp"
 #include "tests/engine/case_text.hpp"
 
 namespace {
@@ -58,7 +59,7 @@ TEST(TwoMassSpring, DecayPeriodsMatchClosedFormEigenSolution) {
   const double t2 = 2.0 * std::numbers::pi / std::sqrt((kMooring + 2.0 * kHawser) / kMass);
 
   const auto c = floatsweep::testing::case_from_yaml(two_mass_case(20.0, 4200.0, 0.5));
-  auto sys = floatsweep::engine::system::build_system(c);
+  auto sys = floatsweep::engine::build::build_system(c);
   const auto eq = floatsweep::engine::analysis::solve_statics(sys, sys.initial_q());
   floatsweep::engine::analysis::Recorder rec(sys);
   const auto run = floatsweep::engine::analysis::run_time_domain(
@@ -86,7 +87,7 @@ TEST(TwoMassSpring, DecayPeriodsMatchClosedFormEigenSolution) {
 
 TEST(TwoMassSpring, HawserStaysTautAndStaticSolutionBalancesForces) {
   const auto c = floatsweep::testing::case_from_yaml(two_mass_case(20.0, 100.0, 0.5));
-  auto sys = floatsweep::engine::system::build_system(c);
+  auto sys = floatsweep::engine::build::build_system(c);
   const auto eq = floatsweep::engine::analysis::solve_statics(sys, sys.initial_q());
   // Hand solution: by symmetry each body moves d towards the other; the hawser stretch is
   // s0 - 2 d with s0 = 390 - 310 - 30 = 50 m, and k d = kh (s0 - 2 d).

@@ -8,8 +8,9 @@
 #include <filesystem>
 #include <numbers>
 
+#include "engine/analysis/run_case.hpp"
 #include "engine/environment/wave_spectrum.hpp"
-#include "scheduler/run_case.hpp"
+#include "io/hydro_library.hpp"
 #include "tests/engine/case_text.hpp"
 
 namespace {
@@ -34,7 +35,8 @@ bodies:
      damping: {linear: [1.0e5, 1.0e5, 1.3e5, 0, 0, 1.3e7]}}
 analysis: {type: dynamic, duration: 7200, time_step: 0.25, ramp: 50, output_interval: 0.5}
 )";
-  const auto out = floatsweep::scheduler::run_case(floatsweep::testing::case_from_yaml(yaml));
+  const auto c = floatsweep::testing::case_from_yaml(yaml);
+  const auto out = floatsweep::engine::analysis::run_case(c, floatsweep::io::load_hydro(c), "case");
   ASSERT_EQ(out.results.status, floatsweep::core::CaseStatus::done) << out.results.error;
   const floatsweep::core::ChannelSummary* eta = nullptr;
   for (const auto& c : out.results.channels)

@@ -250,7 +250,7 @@ TEST(CaseReader, MorisonStripsLandInTheModel) {
   EXPECT_DOUBLE_EQ(h.strips[0].z_bottom_m, -4.0);
   EXPECT_DOUBLE_EQ(h.strips[1].diameter_m, 9.4);
   EXPECT_DOUBLE_EQ(h.strips[1].cd, 0.55);
-  EXPECT_EQ(h.centre_m, model::Vec3(1.5, -2.0, 0.0));
+  EXPECT_EQ(h.centre_m, core::Vec3(1.5, -2.0, 0.0));
   EXPECT_TRUE(
       parse_case(with_strips(kStrips), "case.yaml", kDataDir).bodies[0].current.centre_m.isZero());
 }

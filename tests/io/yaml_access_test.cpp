@@ -80,7 +80,7 @@ TEST(YamlAccess, VectorsAndMatrices) {
           std::string("  - [1, 0, 0, 0, 0, 0]\n  - [0, 2, 0, 0, 0, 0]\n  - [0, 0, 3, 0, 0, 7]\n") +
           "  - [0, 0, 0, 4, 0, 0]\n  - [0, 0, 0, 0, 5, 0]\n  - [0, 0, 0, 0, 0, 6]\n"
           "m3: [[1, 0, 0], [0, 2, 0], [0, 0, 3]]\nneg: [1, 1, -1, 1, 1, 1]\n");
-  EXPECT_EQ(d.required_vec3("v3"), Vec3(1, 2, 3));
+  EXPECT_EQ(d.required_vec3("v3"), core::Vec3(1, 2, 3));
   EXPECT_DOUBLE_EQ(d.vec6_or("v6", Vec6::Zero())[5], 6.0);
   const auto e = expect_input_error([&] { d.required_vec3("short", "m"); });
   EXPECT_EQ(e.expected(), "a list of 3 numbers (m)");

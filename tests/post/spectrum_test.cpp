@@ -14,7 +14,7 @@
 #include <thread>
 #include <vector>
 
-namespace floatsweep::post {
+namespace floatsweep::engine::post {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
@@ -229,4 +229,4 @@ TEST(WelchSpectrum, ConcurrentCallsMatchSerial) {
 }
 
 }  // namespace
-}  // namespace floatsweep::post
+}  // namespace floatsweep::engine::post

@@ -11,7 +11,7 @@
 #include <stdexcept>
 #include <vector>
 
-namespace floatsweep::post {
+namespace floatsweep::engine::post {
 namespace {
 
 // Reference: a sine A sin(2 pi t / T + phi) sampled uniformly over whole periods has exactly
@@ -123,4 +123,4 @@ TEST(RayleighMpm, UndefinedGivesZero) {
 }
 
 }  // namespace
-}  // namespace floatsweep::post
+}  // namespace floatsweep::engine::post

@@ -1,26 +1,20 @@
 #pragma once
 // The assembled model: its unknowns, which are fixed, and the components that add forces to
-// them. Built once from the Model by build_system(). Unknowns: 6 per body (bodies in case
-// order), then each line's 8 (N_E + 1) - 1 element unknowns (lines in case order, see
+// them (system/component.hpp). Built once from the Model by build_system(). Unknowns: 6 per
+// body (bodies in case order), then each line's element unknowns (lines in case order; see
 // lines/line_component.hpp for their ordering and the scaling of the lambda unknowns).
 
-#include <map>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "engine/bodies/body_component.hpp"
 #include "engine/connections/spring.hpp"
-#include "engine/hydro/hydro_database.hpp"
 #include "engine/lines/line_component.hpp"
-#include "engine/model/model.hpp"
-#include "engine/system/assembly.hpp"
+#include "engine/solve/arrow_matrix.hpp"
+#include "engine/system/component.hpp"
 
-namespace floatsweep::engine::system {
-
-/// The WAMIT data sets of a case, by their name in the case's `hydro` list; io reads them
-/// (scheduler/load_hydro.hpp) so that the engine itself never touches a file.
-using HydroLibrary = std::map<std::string, std::shared_ptr<const hydro::HydroDatabase>>;
+namespace floatsweep::engine::build {
 
 class System {
  public:
@@ -36,40 +30,45 @@ class System {
   /// compared with to call it round-off (a line end's small offset carries the round-off of
   /// its whole position).
   const core::VecX& magnitudes() const { return magnitude_; }
-  /// The arrow layout of the Newton matrix: body coordinates, then one band per line.
+  /// The arrow layout of the Newton matrix: body coordinates (6 per body, body b from 6 b),
+  /// then one band per line.
   int body_size() const { return 6 * static_cast<int>(bodies_.size()); }
   std::vector<solve::ArrowBlockShape> block_shapes() const;
   /// An empty assembly of this system's shape.
-  Assembly make_assembly() const { return Assembly(body_size(), block_shapes()); }
+  system::Assembly make_assembly() const { return system::Assembly(body_size(), block_shapes()); }
 
-  void assemble(const State& s, Assembly& out) const;
-  /// Forward the time integrator's calls to every component (see Component).
-  void start(double t_s, const core::VecX& q, const core::VecX& v);
-  void begin_step(double t_n_s, double h_s, double alpha_f);
-  void predict(double t_n_s, double h_s, double alpha_f, double ramp, const core::VecX& q_n,
-               core::VecX& q);
+  void assemble(const system::State& s, system::Assembly& out) const;
+  /// Forward the time integrator's calls to every component (system::Component).
+  void start(const system::StepContext& at, const core::VecX& q, const core::VecX& v);
+  void begin_step(const system::StepContext& step);
+  void predict(const system::StepContext& step, const core::VecX& q_n, core::VecX& q);
   void end_step(double t_s, const core::VecX& q, const core::VecX& v);
 
   const std::vector<const bodies::BodyComponent*>& bodies() const { return bodies_; }
   const std::vector<const connections::Spring*>& springs() const { return springs_; }
   const std::vector<const lines::LineComponent*>& lines() const { return lines_; }
 
-  /// Builds the system of a case; throws core::InputError for what the Model allows but the
-  /// engine cannot run yet (wind, current ...), located at the key.
-  friend System build_system(const model::Case& c, const HydroLibrary& hydro);
+  // Building (build_system.cpp): unknowns and components are appended in order.
+
+  /// Appends a coordinate named `name` starting at q0 (fixed: held there).
+  void add_unknown(std::string name, double q0, bool fixed);
+  /// Takes a component; the typed ones are also listed by bodies(), springs(), lines().
+  void add(std::unique_ptr<system::Component> c);
+  void add(std::unique_ptr<bodies::BodyComponent> c);
+  void add(std::unique_ptr<connections::Spring> c);
+  void add(std::unique_ptr<lines::LineComponent> c);
+  /// Sets every magnitude() once all unknowns are in.
+  void finish();
 
  private:
   std::vector<std::string> dof_names_;
   std::vector<bool> fixed_;
   core::VecX q0_;
   core::VecX magnitude_;
-  std::vector<std::unique_ptr<Component>> components_;
+  std::vector<std::unique_ptr<system::Component>> components_;
   std::vector<const bodies::BodyComponent*> bodies_;
   std::vector<const connections::Spring*> springs_;
   std::vector<const lines::LineComponent*> lines_;
 };
 
-/// `hydro` must hold every data set the case's bodies use (std::invalid_argument otherwise).
-System build_system(const model::Case& c, const HydroLibrary& hydro = {});
-
-}  // namespace floatsweep::engine::system
+}  // namespace floatsweep::engine::build

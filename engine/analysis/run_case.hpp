@@ -3,14 +3,14 @@
 // analysis the case asks for, and gathers the results with their statistics and spectra.
 
 #include <functional>
-#include <string>
 #include <vector>
 
 #include "engine/analysis/statics.hpp"
 #include "engine/core/results.hpp"
+#include "engine/hydro/hydro_database.hpp"
 #include "engine/model/model.hpp"
 
-namespace floatsweep::scheduler {
+namespace floatsweep::engine::analysis {
 
 struct RunOptions {
   std::function<void(double t_s, double t_end_s)> progress;  ///< may be empty
@@ -32,20 +32,16 @@ struct RunTiming {
 
 struct RunOutcome {
   core::CaseResults results;  ///< status failed with the error when the analysis failed
-  engine::analysis::StaticResult statics;
+  StaticResult statics;
   RunTiming timing;
 };
 
-/// Case id of a single run: the case name with anything but [A-Za-z0-9._-] replaced by '-'.
-std::string case_id_from_name(const std::string& name);
+/// `hydro`: the case's WAMIT data sets (io/hydro_library.hpp reads them). `id`: the case id
+/// the results carry. Throws core::InputError for input the engine refuses and
+/// core::NumericalError when the static equilibrium cannot be found (nothing to keep then).
+/// A failure during the time integration does not throw: the outcome keeps the results so
+/// far, marked failed.
+RunOutcome run_case(const model::Case& c, const hydro::HydroLibrary& hydro, const std::string& id,
+                    const RunOptions& options = {});
 
-/// Throws core::InputError for input the engine refuses and core::NumericalError when the
-/// static equilibrium cannot be found (nothing to keep then). A failure during the time
-/// integration does not throw: the outcome keeps the results so far, marked failed.
-RunOutcome run_case(const model::Case& c, const RunOptions& options = {});
-
-/// Statistics and spectrum of every scalar channel of the datasets, sampled every dt_s.
-std::vector<core::ChannelSummary> summarise_channels(const std::vector<core::Dataset>& datasets,
-                                                     double dt_s);
-
-}  // namespace floatsweep::scheduler
+}  // namespace floatsweep::engine::analysis
