@@ -205,7 +205,7 @@ TEST(CaseReader, DefaultsApplied) {
   EXPECT_TRUE(c.bodies[0].position.isZero());
   EXPECT_TRUE(c.connections[0].tension_only);
   EXPECT_DOUBLE_EQ(c.connections[0].damping_n_s_m, 0.0);
-  EXPECT_DOUBLE_EQ(c.analysis.output_interval_s, 0.1);
+  EXPECT_DOUBLE_EQ(model::output_interval_s(c.analysis), 0.1);  // every step
   EXPECT_DOUBLE_EQ(c.analysis.ramp_s, 0.0);
   EXPECT_EQ(c.analysis.interaction, model::Interaction::combined);
   EXPECT_EQ(c.analysis.wave_drift, model::WaveDrift::none);
