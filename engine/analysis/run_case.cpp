@@ -2,6 +2,7 @@
 
 #include <chrono>
 
+#include "engine/analysis/decay.hpp"
 #include "engine/analysis/recorder.hpp"
 #include "engine/analysis/time_domain.hpp"
 #include "engine/build/build_system.hpp"
@@ -41,7 +42,7 @@ RunOutcome run_case(const model::Case& c, const hydro::HydroLibrary& hydro, cons
   } else {
     const auto t1 = std::chrono::steady_clock::now();
     const core::VecX start = c.analysis.type == model::AnalysisType::decay
-                                 ? decay_start(c, out.statics.q)
+                                 ? decay_start_held(sys, c, out.statics.q, sopt).q
                                  : out.statics.q;
     const auto td = run_time_domain(sys, c.analysis, start, recorder, options.progress);
     out.timing.integration_s = seconds_since(t1);

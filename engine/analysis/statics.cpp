@@ -41,6 +41,7 @@ StaticResult solve_statics(const build::System& sys, const core::VecX& q_start,
   StaticResult out;
   core::VecX q = q_start;
   std::vector<bool> held = sys.fixed();
+  for (const int i : options.hold) held.at(static_cast<std::size_t>(i)) = true;
   Evaluation e{sys.make_assembly()};
   evaluate(sys, q, held, true, e);
 

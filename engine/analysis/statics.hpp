@@ -15,6 +15,9 @@ struct StaticOptions {
   double tolerance = 1e-10;  ///< scaled residual (see time/generalized_alpha.hpp)
   int max_iterations = 200;
   solve::SolverKind solver = solve::SolverKind::arrow;
+  /// Coordinates held at their value in q_start besides the system's fixed ones (a decay's
+  /// offset coordinate while the rest of the system finds its equilibrium).
+  std::vector<int> hold;
 };
 
 struct StaticResult {
