@@ -98,7 +98,7 @@ void check_consistency(const model::Case& c) {
 }
 
 void check_time_series_cover(const model::Case& c) {
-  if (c.analysis.type == model::AnalysisType::statics) return;
+  if (!model::has_time(c.analysis)) return;
   const double d = c.analysis.duration_s;
   for (const auto& b : c.bodies)
     for (const auto& load : b.loads)

@@ -69,17 +69,54 @@ void read_decay(const YamlNode& a, model::Analysis& an, const model::Case& c) {
   an.decay_offset = rotation ? deg_to_rad(x) : x;
 }
 
+// analysis: {type: offset, body, dof: surge, offsets: [0, 5, 10]} or with `direction` (deg
+// in the horizontal plane) instead of `dof`: the static restoring curve of one body.
+void read_offset(const YamlNode& a, model::Analysis& an, const model::Case& c) {
+  std::vector<std::string> bodies;
+  for (const auto& b : c.bodies) bodies.push_back(b.name);
+  an.offset_body = require_name(a.at("body", "the body to displace"), bodies, "body");
+  const auto& body = *std::find_if(c.bodies.begin(), c.bodies.end(),
+                                   [&](const model::Body& b) { return b.name == an.offset_body; });
+  const std::string kind =
+      a.exactly_one_of({"dof", "direction"}, "the DOF to displace, or a horizontal direction");
+  bool rotation = false;
+  auto require_free = [&](const YamlNode& at, int dof) {
+    if (body.fixed_dofs[static_cast<std::size_t>(dof)])
+      at.fail("a DOF that is free on '" + body.name + "' (not in its fixed_dofs)",
+              "'" + dof_names()[static_cast<std::size_t>(dof)] + "' fixed");
+  };
+  if (kind == "dof") {
+    const YamlNode dof = a.at("dof");
+    an.offset_dof = static_cast<int>(dof.as_enum(dof_names()));
+    require_free(dof, an.offset_dof);
+    rotation = an.offset_dof >= 3;
+  } else {
+    const YamlNode dir = a.at("direction");
+    an.offset_direction_rad = deg_to_rad(dir.as_number("deg, from x towards y"));
+    require_free(dir, 0);
+    require_free(dir, 1);
+  }
+  const std::string unit = rotation ? "deg" : "m";
+  const YamlNode list = a.at("offsets", "a list of offsets (" + unit + ")");
+  for (const auto& o : list.items("a list of offsets (" + unit + ")")) {
+    const double x = o.as_number(unit);
+    an.offsets.push_back(rotation ? deg_to_rad(x) : x);
+  }
+  if (an.offsets.empty()) list.fail("at least one offset (" + unit + ")", "an empty list");
+}
+
 }  // namespace
 
 model::Analysis read_analysis(const YamlNode& a, const model::Case& c) {
   a.expect_map("a mapping {type, duration, time_step, ...}");
   a.check_keys({"type", "duration", "time_step", "ramp", "output_interval", "interaction",
-                "wave_drift", "body", "dof", "offset", "integrator", "newton"});
+                "wave_drift", "body", "dof", "offset", "direction", "offsets", "integrator",
+                "newton"});
   model::Analysis an;
   an.where = a.where();
-  an.type =
-      static_cast<model::AnalysisType>(a.required_enum("type", {"static", "decay", "dynamic"}));
-  if (an.type == model::AnalysisType::statics) {
+  an.type = static_cast<model::AnalysisType>(
+      a.required_enum("type", {"static", "decay", "dynamic", "offset"}));
+  if (!model::has_time(an)) {
     for (const char* k : {"duration", "time_step", "ramp", "output_interval", "integrator"})
       a.forbid(k, "in a static analysis (it has no time)");
   } else {
@@ -87,18 +124,22 @@ model::Analysis read_analysis(const YamlNode& a, const model::Case& c) {
   }
   if (an.type == model::AnalysisType::decay) {
     read_decay(a, an, c);
+    for (const char* k : {"direction", "offsets"})
+      a.forbid(k, "in a decay analysis (direction and offsets are for type: offset)");
+  } else if (an.type == model::AnalysisType::offset) {
+    read_offset(a, an, c);
+    a.forbid("offset", "in an offset analysis (it takes a list: offsets)");
   } else {
     const std::string why = std::string("in a ") +
                             (an.type == model::AnalysisType::statics ? "static" : "dynamic") +
-                            " analysis (body, dof and offset are for type: decay)";
-    for (const char* k : {"body", "dof", "offset"}) a.forbid(k, why);
+                            " analysis (body, dof and offset are for type: decay or offset)";
+    for (const char* k : {"body", "dof", "offset", "direction", "offsets"}) a.forbid(k, why);
   }
   an.interaction = static_cast<model::Interaction>(
       a.enum_or("interaction", {"none", "iteration", "combined"}, 2));
   an.wave_drift = static_cast<model::WaveDrift>(
       a.enum_or("wave_drift", {"none", "mean", "newman", "full_qtf"}, 0));
-  if (!c.lines.empty() && an.type != model::AnalysisType::statics)
-    an.newton_tolerance = model::kLineNewtonTolerance;
+  if (!c.lines.empty() && model::has_time(an)) an.newton_tolerance = model::kLineNewtonTolerance;
   if (auto n = a.find("newton")) {
     n->expect_map("a mapping {tolerance, max_iterations, reuse_tangent, refresh, solver}");
     n->check_keys({"tolerance", "max_iterations", "reuse_tangent", "refresh", "solver"});

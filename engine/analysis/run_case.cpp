@@ -3,16 +3,50 @@
 #include <chrono>
 
 #include "engine/analysis/decay.hpp"
+#include "engine/analysis/offset_test.hpp"
 #include "engine/analysis/recorder.hpp"
 #include "engine/analysis/time_domain.hpp"
 #include "engine/build/build_system.hpp"
 #include "engine/post/channels.hpp"
+#include "engine/post/decay.hpp"
 
 namespace floatsweep::engine::analysis {
 namespace {
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// The decay analysis (post/decay.hpp) of the offset coordinate's record about its
+// equilibrium: table "decay", one row per cycle, the fitted damping as scalars.
+core::Table decay_table(const Recorder& recorder, const model::Case& c, const core::VecX& q_eq,
+                        double dt_s) {
+  const int k = decay_coordinate(c);
+  const int body = k / 6, dof = k % 6;
+  const auto datasets = recorder.datasets();
+  const core::Dataset& motion = datasets.at(static_cast<std::size_t>(body));
+  std::vector<double> x;
+  for (std::size_t i = dof; i < motion.values.size(); i += 6) x.push_back(motion.values[i]);
+  // extrema below 1e-4 of the offset are the decay's noise floor
+  const auto d = post::analyse_decay(x, dt_s, q_eq(k), 1e-4 * std::abs(c.analysis.decay_offset));
+  const std::string unit = dof < 3 ? "m" : "rad";
+  core::Table t;
+  t.path = "decay";
+  t.index = {"cycle", "", {}};
+  t.columns = {
+      {"time", "s", {}}, {"period", "s", {}}, {"amplitude", unit, {}}, {"damping_ratio", "", {}}};
+  for (std::size_t n = 0; n < d.cycles.size(); ++n) {
+    t.index.values.push_back(static_cast<double>(n + 1));
+    t.columns[0].values.push_back(d.cycles[n].time_s);
+    t.columns[1].values.push_back(d.cycles[n].period_s);
+    t.columns[2].values.push_back(d.cycles[n].amplitude);
+    t.columns[3].values.push_back(d.cycles[n].damping_ratio);
+  }
+  t.scalars = {{"mean_period", "s", {d.mean_period_s}},
+               {"p1", "1/s", {d.p1_1_s}},
+               {"p2", dof < 3 ? "1/m" : "1/rad", {d.p2}},
+               {"damping_ratio", "", {d.damping_ratio}}};
+  return t;
 }
 
 }  // namespace
@@ -37,8 +71,11 @@ RunOutcome run_case(const model::Case& c, const hydro::HydroLibrary& hydro, cons
     recorder.record_wave_elevation(environment::make_wave_field(c.environment));
   }
   double dt_out = 1.0;
-  if (c.analysis.type == model::AnalysisType::statics) {
+  if (!model::has_time(c.analysis)) {
     recorder.record(0.0, out.statics.q, core::VecX::Zero(sys.size()));
+    if (c.analysis.type == model::AnalysisType::offset) {
+      out.results.tables.push_back(offset_test(sys, c, out.statics.q, sopt));
+    }
   } else {
     const auto t1 = std::chrono::steady_clock::now();
     const core::VecX start = c.analysis.type == model::AnalysisType::decay
@@ -56,6 +93,9 @@ RunOutcome run_case(const model::Case& c, const hydro::HydroLibrary& hydro, cons
     if (td.failure) {
       out.results.status = core::CaseStatus::failed;
       out.results.error = td.failure->what();
+    }
+    if (c.analysis.type == model::AnalysisType::decay) {
+      out.results.tables.push_back(decay_table(recorder, c, out.statics.q, dt_out));
     }
   }
   const auto t2 = std::chrono::steady_clock::now();

@@ -48,7 +48,7 @@ void add_hydro(const model::Case& c, const hydro::HydroLibrary& library,
     opt.drift = c.analysis.wave_drift;
     opt.memory_s = set.memory_s;
     opt.time_step_s =
-        c.analysis.type == model::AnalysisType::statics ? 0.0 : c.analysis.time_step_s;
+        model::has_time(c.analysis) ? c.analysis.time_step_s : 0.0;
     opt.waves = c.environment.waves.spectrum != model::WaveSpectrum::none;
     core::SourceLocation at = set.where;
     if (at.key_path.empty()) at.key_path = "hydro[" + set.name + "]";

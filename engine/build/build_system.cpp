@@ -9,7 +9,7 @@ namespace floatsweep::engine::build {
 System build_system(const model::Case& c, const hydro::HydroLibrary& hydro) {
   System sys;
   const double duration =
-      c.analysis.type == model::AnalysisType::statics ? 0.0 : c.analysis.duration_s;
+      model::has_time(c.analysis) ? c.analysis.duration_s : 0.0;
   detail::BodyOffsets offset_of;
   std::vector<bodies::BodyComponent*> bodies;
   for (std::size_t i = 0; i < c.bodies.size(); ++i) {

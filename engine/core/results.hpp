@@ -45,6 +45,22 @@ struct ChannelSummary {
   Spectrum spectrum;
 };
 
+/// One named column of a table, or one scalar (a single value).
+struct TableColumn {
+  std::string name;
+  std::string units;
+  std::vector<double> values;
+};
+
+/// Results indexed by something other than time: the cycles of a decay, the offsets of an
+/// offset test. Every column has one value per index value; scalars have one value.
+struct Table {
+  std::string path;  ///< relative to the case, e.g. "decay", "offset"
+  TableColumn index;
+  std::vector<TableColumn> columns;
+  std::vector<TableColumn> scalars;
+};
+
 enum class CaseStatus { done, failed };
 
 struct CaseResults {
@@ -57,6 +73,7 @@ struct CaseResults {
   std::vector<double> time_s;
   std::vector<Dataset> datasets;
   std::vector<ChannelSummary> channels;
+  std::vector<Table> tables;
 };
 
 }  // namespace floatsweep::core

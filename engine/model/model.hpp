@@ -263,7 +263,9 @@ struct Connection {
 };
 
 // ---------------------------------------------------------------- analysis
-enum class AnalysisType { statics, decay, dynamic };
+/// statics: the equilibrium; decay, dynamic: time domain; offset: a static offset test (the
+/// equilibrium at each of a list of offsets of one body).
+enum class AnalysisType { statics, decay, dynamic, offset };
 enum class Interaction { none, iteration, combined };
 enum class WaveDrift { none, mean, newman, full_qtf };
 /// Linear solver of the Newton iterations: the arrow Gauss elimination, or SuiteSparse's
@@ -290,6 +292,11 @@ struct Analysis {
   std::string decay_body;
   int decay_dof = 0;          ///< 0..5
   double decay_offset = 0.0;  ///< m, or rad for rotations
+  // offset test: the body moved by each offset in one DOF, or horizontally in one direction
+  std::string offset_body;
+  int offset_dof = 0;                          ///< 0..5, when no direction
+  std::optional<double> offset_direction_rad;  ///< horizontal direction from x, counter-clockwise
+  std::vector<double> offsets;                 ///< m, or rad for a rotational DOF
   // integrator and Newton (case-file extensions, see docs/usage.md)
   double rho_infinity = 1.0;       ///< generalised-alpha spectral radius; 1 = trapezoidal
   double newton_tolerance = 1e-8;  ///< relative residual (kLineNewtonTolerance with lines)
@@ -299,6 +306,11 @@ struct Analysis {
   NewtonSolver newton_solver = NewtonSolver::arrow;
   core::SourceLocation where;
 };
+
+/// Whether the analysis integrates in time (decay, dynamic) or is static (statics, offset).
+inline bool has_time(const Analysis& a) {
+  return a.type == AnalysisType::decay || a.type == AnalysisType::dynamic;
+}
 
 /// The interval between recorded samples (s): output_interval_s, or every step when it is 0
 /// (the one place this default is written).

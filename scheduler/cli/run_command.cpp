@@ -29,7 +29,7 @@ void print_profile(const model::Case& c, const engine::analysis::RunTiming& t, d
   j.begin_object();
   j.key("case").string(c.name);
   j.key("simulated_s")
-      .number(c.analysis.type == model::AnalysisType::statics ? 0.0 : c.analysis.duration_s);
+      .number(model::has_time(c.analysis) ? c.analysis.duration_s : 0.0);
   j.key("wall_s").number(t.total_s + write_s);
   j.key("statics_s").number(t.statics_s);
   j.key("integration_s").number(t.integration_s);

@@ -66,7 +66,7 @@ double estimate_cost(const CaseTask& task) {
   try {
     const model::Case c = io::parse_case(task.yaml, task.label, task.base_dir);
     const auto& a = c.analysis;
-    const double steps = a.type == model::AnalysisType::statics || a.time_step_s <= 0.0
+    const double steps = !model::has_time(a) || a.time_step_s <= 0.0
                              ? 1.0
                              : std::max(1.0, a.duration_s / a.time_step_s);
     return steps * unknowns(c);
