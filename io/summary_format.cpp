@@ -5,15 +5,31 @@
 #include <cmath>
 #include <cstdio>
 
+#include "engine/core/statistics_fields.hpp"
 #include "io/json_writer.hpp"
 
 namespace floatsweep::io {
 
 namespace {
 
-constexpr std::size_t kColumns = 7;
+/// The statistics shown in the table: the fields with a summary heading.
+constexpr std::size_t kShownStatistics = [] {
+  std::size_t n = 0;
+  for (const core::StatisticField& field : core::kStatisticFields)
+    n += !field.summary_heading.empty();
+  return n;
+}();
+constexpr std::size_t kColumns = 2 + kShownStatistics;  // channel, units, the statistics
 using Row = std::array<std::string, kColumns>;
-const Row kHeader{"channel", "units", "mean", "std", "min", "max", "Tz [s]"};
+
+Row header_row() {
+  Row row{"channel", "units"};
+  std::size_t c = 2;
+  for (const core::StatisticField& field : core::kStatisticFields) {
+    if (!field.summary_heading.empty()) row[c++] = field.summary_heading;
+  }
+  return row;
+}
 
 std::string format_number(double value) {
   // glibc prints "-nan" for a NaN with its sign bit set; the sign of a NaN means nothing.
@@ -24,14 +40,14 @@ std::string format_number(double value) {
 }
 
 Row channel_row(const ChannelStats& channel) {
-  const core::Statistics& s = channel.statistics;
-  return {channel.name,
-          channel.units,
-          format_number(s.mean),
-          format_number(s.std),
-          format_number(s.min),
-          format_number(s.max),
-          format_number(s.zero_upcrossing_period_s)};
+  Row row{channel.name, channel.units};
+  std::size_t c = 2;
+  for (const core::StatisticField& field : core::kStatisticFields) {
+    if (!field.summary_heading.empty()) {
+      row[c++] = format_number(core::value_of(channel.statistics, field));
+    }
+  }
+  return row;
 }
 
 /// Text columns (channel, units) align left, numbers right; two spaces between columns.
@@ -64,7 +80,8 @@ std::string format_summary_table(const std::vector<CaseSummary>& cases) {
   const auto widen = [&](const Row& row) {
     for (std::size_t c = 0; c < kColumns; ++c) widths[c] = std::max(widths[c], row[c].size());
   };
-  widen(kHeader);
+  const Row header = header_row();
+  widen(header);
   for (const CaseSummary& summary : cases) {
     for (const ChannelStats& channel : summary.channels) widen(channel_row(channel));
   }
@@ -80,7 +97,7 @@ std::string format_summary_table(const std::vector<CaseSummary>& cases) {
       out += "  (no statistics)\n";
       continue;
     }
-    out += format_row(kHeader, widths);
+    out += format_row(header, widths);
     for (const ChannelStats& channel : summary.channels) {
       out += format_row(channel_row(channel), widths);
     }
@@ -97,15 +114,12 @@ std::string format_summary_json(const std::vector<CaseSummary>& cases) {
     if (summary.status != "done") json.key("error").string(summary.error);
     json.key("channels").begin_object();
     for (const ChannelStats& channel : summary.channels) {
-      const core::Statistics& s = channel.statistics;
       json.key(channel.name).begin_object();
-      json.key("mean").number(s.mean);
-      json.key("std").number(s.std);
-      json.key("min").number(s.min);
-      json.key("max").number(s.max);
-      json.key("skewness").number(s.skewness);
-      json.key("kurtosis").number(s.kurtosis);
-      json.key("zero_upcrossing_period").number(s.zero_upcrossing_period_s);
+      for (const core::StatisticField& field : core::kStatisticFields) {
+        if (field.in_summary_json) {
+          json.key(field.name).number(core::value_of(channel.statistics, field));
+        }
+      }
       json.end_object();
     }
     json.end_object().end_object();

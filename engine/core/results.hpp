@@ -8,7 +8,8 @@
 
 namespace floatsweep::core {
 
-/// One-number summary of a channel (post/statistics.hpp computes it).
+/// One-number summary of a channel (post/statistics.hpp computes it). Writers and readers
+/// iterate core/statistics_fields.hpp: a new member needs its row there.
 struct Statistics {
   double mean = 0.0;
   double std = 0.0;  ///< population standard deviation (divides by N)

@@ -4,6 +4,9 @@
 #include <cstring>
 #include <stdexcept>
 #include <type_traits>
+#include <variant>
+
+#include "engine/core/statistics_fields.hpp"
 
 namespace floatsweep::scheduler::wire {
 namespace {
@@ -98,18 +101,29 @@ class Reader {
   std::size_t at_ = 0;
 };
 
+void put(Writer& w, double value) {
+  w.pod(value);
+}
+void put(Writer& w, std::size_t count) {
+  w.size(count);
+}
+void get(Reader& r, double& value) {
+  value = r.pod<double>();
+}
+void get(Reader& r, std::size_t& count) {
+  count = r.size();
+}
+
+/// Every field of the table, in its order: doubles as their 8 bytes, counts as uint64.
 void put(Writer& w, const core::Statistics& s) {
-  for (double x : {s.mean, s.std, s.min, s.max, s.skewness, s.kurtosis, s.zero_upcrossing_period_s})
-    w.pod(x);
-  w.size(s.samples);
+  for (const core::StatisticField& field : core::kStatisticFields)
+    std::visit([&](auto member) { put(w, s.*member); }, field.member);
 }
 
 core::Statistics get_statistics(Reader& r) {
   core::Statistics s;
-  for (double* x :
-       {&s.mean, &s.std, &s.min, &s.max, &s.skewness, &s.kurtosis, &s.zero_upcrossing_period_s})
-    *x = r.pod<double>();
-  s.samples = r.size();
+  for (const core::StatisticField& field : core::kStatisticFields)
+    std::visit([&](auto member) { get(r, s.*member); }, field.member);
   return s;
 }
 

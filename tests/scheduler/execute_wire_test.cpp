@@ -64,6 +64,30 @@ TEST(ExecuteWire, ResultsRoundTripBitForBit) {
   EXPECT_EQ(out.channels[0].spectrum.density, in.channels[0].spectrum.density);
 }
 
+// Every member of core::Statistics, each set to its own value, crosses unchanged (the wire
+// carries the members core::kStatisticFields lists, with counts as 64-bit integers).
+TEST(ExecuteWire, EveryStatisticCrossesBitForBit) {
+  core::CaseResults in = sample_results();
+  const core::Statistics s{.mean = -7.25,
+                           .std = 0.7,
+                           .min = -5e-324,
+                           .max = 1e308,
+                           .skewness = -0.0,
+                           .kurtosis = 2.0 / 3.0,
+                           .zero_upcrossing_period_s = 9.5,
+                           .samples = std::size_t{3} << 33};
+  in.channels[0].statistics = s;
+  const core::Statistics& out = wire::decode_results(wire::encode(in)).channels.at(0).statistics;
+  EXPECT_TRUE(same_bits(out.mean, s.mean));
+  EXPECT_TRUE(same_bits(out.std, s.std));
+  EXPECT_TRUE(same_bits(out.min, s.min));
+  EXPECT_TRUE(same_bits(out.max, s.max));
+  EXPECT_TRUE(same_bits(out.skewness, s.skewness));
+  EXPECT_TRUE(same_bits(out.kurtosis, s.kurtosis));
+  EXPECT_TRUE(same_bits(out.zero_upcrossing_period_s, s.zero_upcrossing_period_s));
+  EXPECT_EQ(out.samples, s.samples);
+}
+
 TEST(ExecuteWire, TaskRoundTrip) {
   CaseTask t;
   t.index = 41;
