@@ -1,6 +1,6 @@
 #pragma once
 // RAII owners for HDF5 identifiers and the checks that turn failed HDF5 calls into
-// core::FileError. Header-only: shared by results_writer.cpp and results_reader.cpp.
+// core::FileError. Header-only, for io/ alone: io/h5_util.hpp builds the shared calls on it.
 
 #include <hdf5.h>
 

@@ -1,6 +1,6 @@
 #pragma once
 // Reads back from a FloatSweep results file what `floatsweep summary` shows: each case's
-// status and its channels' statistics (not the time series).
+// status and its channels' statistics (not the time series); and what resume needs.
 
 #include <string>
 #include <vector>
@@ -31,5 +31,15 @@ struct CaseSummary {
 /// FloatSweep results file (missing format attr), is of a newer format version, or lacks
 /// a part of the layout it needs.
 std::vector<CaseSummary> read_summaries(const std::string& path);
+
+/// What a case was run from, beyond its summary: what resume compares and recomputes.
+struct CaseInput {
+  std::string yaml;            ///< /cases/<id>/input: the case YAML as it was run
+  std::vector<double> time_s;  ///< /cases/<id>/time; empty when the case has none
+};
+
+/// Reads case `id` of the results file PATH. Throws core::FileError as read_summaries does,
+/// and when the case or its input is missing.
+CaseInput read_case_input(const std::string& path, const std::string& id);
 
 }  // namespace floatsweep::io

@@ -3,11 +3,13 @@
 // contract; docs and tests/cli/h5py_layout_check.py describe it. In short:
 //   /                 attrs format = "floatsweep-results", version = 1, program_version, created
 //   /cases/<id>/      attrs status, error, wall_time_s, parameters (JSON); datasets input, time
-//                     (dimension scale), one per core::Dataset, statistics/<channel>/...,
-//                     spectra/<channel>/{frequency,density}
+//                     (dimension scale), one per core::Dataset, statistics/<channel>/<field>
+//                     (one per row of core::kStatisticFields), spectra/<channel>/{frequency,
+//                     density}
 //   /campaign/        id, status: the case table
 // Every dataset has a `units` attribute.
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -32,6 +34,13 @@ struct ProgramInfo {
 /// Not safe to call from several threads at once on the same PATH.
 void write_results_file(const std::string& path, const std::vector<core::CaseResults>& cases,
                         const ProgramInfo& info);
+
+/// The /cases/<id> `parameters` attribute: the campaign parameters as a JSON object.
+std::string parameters_json(const std::map<std::string, std::string>& parameters);
+
+/// The `units` attribute of a dataset whose columns have `column_units`: the one unit if
+/// all agree, else all of them joined by ", ".
+std::string joined_units(const std::vector<std::string>& column_units);
 
 /// Units of a spectral density of a channel in `units`: "m" -> "m^2 s/rad",
 /// "m/s" -> "(m/s)^2 s/rad", "" or "1" -> "s/rad".

@@ -96,7 +96,7 @@ IndexTable CampaignStore::table() const {
 
 void CampaignStore::rebuild() {
   const auto t0 = std::chrono::steady_clock::now();
-  write_index_file(paths_.index, table());
+  io::write_index_file(paths_.index, table());
   dirty_ = false;
   last_rebuild_s_ = seconds_since(t0);
   index_write_s_ += last_rebuild_s_;

@@ -12,11 +12,14 @@
 #include <vector>
 
 #include "engine/core/results.hpp"
+#include "io/campaign_index.hpp"
 #include "scheduler/execute/case_row.hpp"
-#include "scheduler/execute/index_file.hpp"
 #include "scheduler/execute/output_folder.hpp"
 
 namespace floatsweep::scheduler {
+
+/// What the index holds; io/campaign_index.hpp writes and reads it.
+using io::IndexTable;
 
 /// What the index says of the campaign whatever has finished: names and every case's id
 /// and parameter values, in design order.

@@ -6,12 +6,10 @@
 #include <cstdlib>
 
 #include "engine/core/errors.hpp"
+#include "io/campaign_index.hpp"
 #include "scheduler/campaign/case_id.hpp"
-#include "scheduler/execute/case_row.hpp"
-#include "scheduler/execute/h5_util.hpp"
 
 namespace floatsweep::scheduler {
-namespace h5 = io::h5;
 
 namespace {
 
@@ -74,37 +72,28 @@ struct Column {
 std::string format_campaign_summary(const std::string& path,
                                     const std::vector<std::string>& channel_filter,
                                     const std::vector<std::string>& statistic_filter) {
-  h5::silence_error_printing();
-  h5::File file{
-      h5::check_id(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), path, "cannot open")};
-  h5::Group campaign{
-      h5::check_id(H5Gopen2(file.get(), "campaign", H5P_DEFAULT), path, "cannot open /campaign")};
-  const hid_t g = campaign.get();
-  const auto ids = h5util::read_strings(path, g, "id");
-  const auto statuses = h5util::read_strings(path, g, "status");
-  const auto errors = h5util::read_strings(path, g, "error");
-  const auto wall = h5util::read_doubles(path, g, "wall_time_s");
-  const std::string name = h5util::read_string_attribute(path, g, "name");
+  const io::IndexTable index = io::read_index_file(path);
+  const auto& ids = index.ids;
+  const auto& statuses = index.statuses;
+  const auto& errors = index.errors;
+  const auto& wall = index.wall_time_s;
 
   std::vector<Column> parameters;
-  for (const auto& p : h5util::read_strings(path, g, "parameters")) {
-    Column c{p, {}};
-    h5::Dataset ds{h5::check_id(H5Dopen2(g, p.c_str(), H5P_DEFAULT), path, "cannot open " + p)};
-    h5::Type type{H5Dget_type(ds.get())};
-    if (H5Tget_class(type.get()) == H5T_STRING) {
-      c.cells = h5util::read_strings(path, g, p.c_str());
+  for (const auto& p : index.parameters) {
+    // Headed by the dataset's name, as a reader of /campaign sees it.
+    Column c{io::parameter_dataset_name(p.name), {}};
+    if (p.numeric) {
+      for (double x : p.numbers) c.cells.push_back(canonical_number(x));
     } else {
-      for (double x : h5util::read_doubles(path, g, p.c_str()))
-        c.cells.push_back(canonical_number(x));
+      c.cells = p.texts;
     }
     parameters.push_back(std::move(c));
   }
 
-  h5::Group stats{h5::check_id(H5Gopen2(g, "statistics", H5P_DEFAULT), path,
-                               "cannot open /campaign/statistics")};
-  const auto channels = h5util::read_strings(path, stats.get(), "channels");
-  const auto units = h5util::read_strings(path, stats.get(), "units");
-  std::vector<std::string> statistic_names(kTableStatistics.begin(), kTableStatistics.end());
+  const auto& channels = index.channels;
+  const auto& units = index.channel_units;
+  std::vector<std::string> statistic_names(io::kTableStatistics.begin(),
+                                           io::kTableStatistics.end());
   for (const auto& s : statistic_filter)
     if (std::find(statistic_names.begin(), statistic_names.end(), s) == statistic_names.end())
       unknown("--statistic", s, statistic_names);
@@ -115,14 +104,9 @@ std::string format_campaign_summary(const std::string& path,
 
   std::size_t failed = 0;
   for (const auto& s : statuses) failed += s != "done";
-  long long total = 0;
-  {
-    h5::Attribute a{h5::check_id(H5Aopen(g, "cases_total", H5P_DEFAULT), path, "cases_total")};
-    h5::check(H5Aread(a.get(), H5T_NATIVE_LLONG, &total), path, "cannot read cases_total");
-  }
   char head[256];
-  std::snprintf(head, sizeof head, "campaign %s: %zu of %lld cases finished, %zu failed\n",
-                name.c_str(), ids.size(), total, failed);
+  std::snprintf(head, sizeof head, "campaign %s: %zu of %zu cases finished, %zu failed\n",
+                index.campaign_name.c_str(), ids.size(), index.cases_total, failed);
   std::string out = head;
 
   Table cases{{"id", "status"}};
@@ -139,9 +123,11 @@ std::string format_campaign_summary(const std::string& path,
   }
   out += "\n" + format_table(cases);
 
-  std::vector<std::vector<double>> values;
-  for (const auto& s : chosen_statistics)
-    values.push_back(h5util::read_doubles(path, stats.get(), s.c_str()));
+  std::vector<const std::vector<double>*> values;
+  for (const auto& s : chosen_statistics) {
+    const auto k = std::find(statistic_names.begin(), statistic_names.end(), s);
+    values.push_back(&index.statistics[k - statistic_names.begin()]);
+  }
   const std::size_t nc = channels.size();
   for (std::size_t c = 0; c < nc; ++c) {
     if (!channel_filter.empty() && std::find(channel_filter.begin(), channel_filter.end(),
@@ -154,7 +140,7 @@ std::string format_campaign_summary(const std::string& path,
     for (std::size_t i = 0; i < ids.size(); ++i) {
       std::vector<std::string> row{ids[i]};
       for (const auto& p : parameters) row.push_back(p.cells[i]);
-      for (const auto& v : values) row.push_back(number(v[i * nc + c]));
+      for (const auto* v : values) row.push_back(number((*v)[i * nc + c]));
       t.push_back(std::move(row));
     }
     out += format_table(t);

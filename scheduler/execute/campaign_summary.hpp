@@ -9,7 +9,7 @@
 namespace floatsweep::scheduler {
 
 /// The text `floatsweep summary` prints. `channels` and `statistics` select (empty: all);
-/// statistics are among kTableStatistics. Throws core::InputError naming an unknown
+/// statistics are among io::kTableStatistics. Throws core::InputError naming an unknown
 /// channel or statistic with the ones there are, core::FileError for an unreadable file.
 std::string format_campaign_summary(const std::string& index_path,
                                     const std::vector<std::string>& channels,

@@ -5,10 +5,9 @@
 #include <limits>
 
 #include "engine/core/errors.hpp"
+#include "engine/core/statistics_fields.hpp"
 #include "engine/post/statistics.hpp"
-#include "io/json_writer.hpp"
 #include "io/results_reader.hpp"
-#include "scheduler/execute/h5_util.hpp"
 
 namespace floatsweep::scheduler {
 namespace {
@@ -16,11 +15,20 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 TableValues table_values(const core::Statistics& s, double duration_s) {
-  const double tz = s.zero_upcrossing_period_s;
-  // rayleigh_mpm gives 0 when undefined; a table holds NaN there, which plots as a gap.
-  const bool defined =
-      std::isfinite(tz) && tz > 0.0 && std::isfinite(duration_s) && duration_s >= tz;
-  return {s.mean, s.std, s.min, s.max, defined ? post::rayleigh_mpm(s, duration_s) : kNaN};
+  TableValues values{};
+  for (std::size_t k = 0; k < io::kTableStatistics.size(); ++k) {
+    if (const core::StatisticField* field = core::find_statistic_field(io::kTableStatistics[k])) {
+      values[k] = core::value_of(s, *field);
+      continue;
+    }
+    // rayleigh_mpm, the one derived statistic: 0 from post when undefined; a table holds
+    // NaN there, which plots as a gap.
+    const double tz = s.zero_upcrossing_period_s;
+    const bool defined =
+        std::isfinite(tz) && tz > 0.0 && std::isfinite(duration_s) && duration_s >= tz;
+    values[k] = defined ? post::rayleigh_mpm(s, duration_s) : kNaN;
+  }
+  return values;
 }
 
 double duration_of(const std::vector<double>& time_s) {
@@ -28,14 +36,6 @@ double duration_of(const std::vector<double>& time_s) {
 }
 
 }  // namespace
-
-std::string parameters_json(const std::map<std::string, std::string>& parameters) {
-  io::JsonWriter json;
-  json.begin_object();
-  for (const auto& [name, value] : parameters) json.key(name).string(value);
-  json.end_object();
-  return json.str();
-}
 
 CaseRow row_from_results(const core::CaseResults& results) {
   CaseRow row;
@@ -71,18 +71,10 @@ std::optional<StoredCase> read_stored_case(const std::string& file, const std::s
     out.row.error = s.error;
     out.row.wall_time_s = s.wall_time_s;
 
-    io::h5::silence_error_printing();
-    io::h5::File f{
-        io::h5::check_id(H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), file, "cannot open")};
-    const std::string where = "/cases/" + id;
-    io::h5::Group g{io::h5::check_id(H5Gopen2(f.get(), where.c_str(), H5P_DEFAULT), file,
-                                     "cannot open " + where)};
-    out.input = h5util::read_string(file, g.get(), "input");
+    const io::CaseInput input = io::read_case_input(file, id);
+    out.input = input.yaml;
     if (out.row.done) {
-      const std::vector<double> time = h5util::exists(file, g.get(), "time")
-                                           ? h5util::read_doubles(file, g.get(), "time")
-                                           : std::vector<double>{};
-      const double duration = duration_of(time);
+      const double duration = duration_of(input.time_s);
       for (const auto& c : s.channels)
         out.row.channels.push_back({c.name, c.units, table_values(c.statistics, duration)});
     }

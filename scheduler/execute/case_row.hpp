@@ -4,21 +4,18 @@
 // per-case file (resume); both give the same numbers, bit for bit.
 
 #include <array>
-#include <map>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "engine/core/results.hpp"
+#include "io/campaign_index.hpp"
+#include "io/results_writer.hpp"
 
 namespace floatsweep::scheduler {
 
-/// The statistics of the index's /campaign/statistics tables, in this order. rayleigh_mpm
-/// is the Rayleigh most probable maximum over the record (post::rayleigh_mpm), NaN where it
-/// is undefined (fewer than two up-crossings).
-inline constexpr std::array<const char*, 5> kTableStatistics = {"mean", "std", "min", "max",
-                                                                "rayleigh_mpm"};
-using TableValues = std::array<double, kTableStatistics.size()>;
+/// One value per io::kTableStatistics entry, in that order.
+using TableValues = std::array<double, io::kTableStatistics.size()>;
 
 struct ChannelValues {
   std::string name;   ///< e.g. "connections/hawser/tension"
@@ -49,7 +46,8 @@ struct StoredCase {
 std::optional<StoredCase> read_stored_case(const std::string& file, const std::string& id,
                                            std::string& why);
 
-/// The `parameters` attribute the results writer stores for these parameters (JSON).
-std::string parameters_json(const std::map<std::string, std::string>& parameters);
+/// The `parameters` attribute the results writer stores for these parameters (JSON):
+/// resume compares it with a stored case's.
+using io::parameters_json;
 
 }  // namespace floatsweep::scheduler

@@ -1,7 +1,6 @@
 #include "scheduler/execute/output_folder.hpp"
 
 #include <fcntl.h>
-#include <hdf5.h>
 #include <sys/file.h>
 #include <unistd.h>
 
@@ -12,7 +11,6 @@
 #include <utility>
 
 #include "engine/core/errors.hpp"
-#include "io/h5_handle.hpp"
 
 namespace floatsweep::scheduler {
 namespace fs = std::filesystem;
@@ -59,25 +57,6 @@ OutputLock& OutputLock::operator=(OutputLock&& other) noexcept {
     fd_ = std::exchange(other.fd_, -1);
   }
   return *this;
-}
-
-bool is_campaign_index(const std::string& path) {
-  std::error_code ec;
-  if (!fs::is_regular_file(path, ec)) return false;
-  io::h5::silence_error_printing();
-  if (H5Fis_hdf5(path.c_str()) <= 0) {
-    H5Eclear2(H5E_DEFAULT);
-    return false;
-  }
-  io::h5::File file{H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT)};
-  if (!file.valid()) {
-    H5Eclear2(H5E_DEFAULT);
-    return false;
-  }
-  const bool ok = H5Lexists(file.get(), "campaign", H5P_DEFAULT) > 0 &&
-                  H5Aexists_by_name(file.get(), "campaign", "cases_total", H5P_DEFAULT) > 0;
-  H5Eclear2(H5E_DEFAULT);
-  return ok;
 }
 
 OutputLock prepare_output(const OutputPaths& paths, bool resume) {

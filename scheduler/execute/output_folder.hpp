@@ -5,6 +5,8 @@
 
 #include <string>
 
+#include "io/campaign_index.hpp"
+
 namespace floatsweep::scheduler {
 
 struct OutputPaths {
@@ -39,8 +41,7 @@ class OutputLock {
 /// campaign holds it) and removes temporary files a killed run left (`*.tmp-<pid>`).
 OutputLock prepare_output(const OutputPaths& paths, bool resume);
 
-/// Whether `path` is a campaign index that `floatsweep campaign` wrote (has /campaign with
-/// a `cases_total` attribute). False for a missing or non-HDF5 file.
-bool is_campaign_index(const std::string& path);
+/// Whether `path` is a campaign index that `floatsweep campaign` wrote.
+using io::is_campaign_index;
 
 }  // namespace floatsweep::scheduler

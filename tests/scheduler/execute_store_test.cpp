@@ -8,10 +8,10 @@
 
 #include "engine/core/errors.hpp"
 #include "execute_test_util.hpp"
+#include "io/h5_util.hpp"
 #include "io/results_reader.hpp"
 #include "scheduler/execute/campaign_store.hpp"
 #include "scheduler/execute/campaign_summary.hpp"
-#include "scheduler/execute/h5_util.hpp"
 #include "scheduler/execute/output_folder.hpp"
 #include "scheduler/execute/resume.hpp"
 
@@ -49,21 +49,25 @@ TEST(ExecuteStore, IndexHoldsTablesAndLinksOnlyFinishedCases) {
   ASSERT_TRUE(f.valid());
   io::h5::Group g{H5Gopen2(f.get(), "campaign", H5P_DEFAULT)};
   // Design order, not the order they finished in.
-  EXPECT_EQ(h5util::read_strings(paths.index, g.get(), "id"),
+  EXPECT_EQ(io::h5::read_strings(paths.index, g.get(), "id", "/campaign/id"),
             (std::vector<std::string>{"c-000000000001", "c-000000000003"}));
-  EXPECT_EQ(h5util::read_strings(paths.index, g.get(), "status"),
+  EXPECT_EQ(io::h5::read_strings(paths.index, g.get(), "status", "/campaign/status"),
             (std::vector<std::string>{"failed", "done"}));
-  EXPECT_EQ(h5util::read_doubles(paths.index, g.get(), "k"), (std::vector<double>{1, 3}));
+  EXPECT_EQ(io::h5::read_doubles(paths.index, g.get(), "k", "/campaign/k"),
+            (std::vector<double>{1, 3}));
   // A parameter named like a column of the table is renamed, not clobbering it.
-  EXPECT_EQ(h5util::read_strings(paths.index, g.get(), "parameter.status"),
-            (std::vector<std::string>{"a", "c"}));
+  EXPECT_EQ(
+      io::h5::read_strings(paths.index, g.get(), "parameter.status", "/campaign/parameter.status"),
+      (std::vector<std::string>{"a", "c"}));
   io::h5::Group stats{H5Gopen2(g.get(), "statistics", H5P_DEFAULT)};
   std::vector<hsize_t> dims;
-  const auto max = h5util::read_doubles(paths.index, stats.get(), "max", &dims);
+  const auto max =
+      io::h5::read_doubles(paths.index, stats.get(), "max", "/campaign/statistics/max", &dims);
   ASSERT_EQ(dims, (std::vector<hsize_t>{2, 1}));
   EXPECT_TRUE(std::isnan(max[0]));  // failed: no statistics in the tables
   EXPECT_EQ(max[1], 12.0);
-  const auto mpm = h5util::read_doubles(paths.index, stats.get(), "rayleigh_mpm");
+  const auto mpm = io::h5::read_doubles(paths.index, stats.get(), "rayleigh_mpm",
+                                        "/campaign/statistics/rayleigh_mpm");
   EXPECT_GT(mpm[1], 3.0 * 2.4);  // mean + std sqrt(2 ln(5 s / 2 s))
 
   // /cases/<id> reaches into the per-case file through the external link.

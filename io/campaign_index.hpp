@@ -9,9 +9,13 @@
 #include <string>
 #include <vector>
 
-#include "scheduler/execute/case_row.hpp"
+namespace floatsweep::io {
 
-namespace floatsweep::scheduler {
+/// The statistics of the index's /campaign/statistics tables, in this order. rayleigh_mpm
+/// is the Rayleigh most probable maximum over the record (post::rayleigh_mpm), NaN where it
+/// is undefined (fewer than two up-crossings); the others are core::kStatisticFields.
+inline constexpr std::array<const char*, 5> kTableStatistics = {"mean", "std", "min", "max",
+                                                                "rayleigh_mpm"};
 
 /// Everything the index holds, rows in design order (finished cases only).
 struct IndexTable {
@@ -49,4 +53,12 @@ std::string parameter_dataset_name(const std::string& name);
 /// Writes the index crash-safely (temp file, sync, rename).
 void write_index_file(const std::string& path, const IndexTable& table);
 
-}  // namespace floatsweep::scheduler
+/// Reads back everything write_index_file wrote but folder_name (the links are not
+/// followed). Throws core::FileError naming the file when it is not a readable index.
+IndexTable read_index_file(const std::string& path);
+
+/// Whether `path` is a campaign index that `floatsweep campaign` wrote (has /campaign with
+/// a `cases_total` attribute). False for a missing or non-HDF5 file.
+bool is_campaign_index(const std::string& path);
+
+}  // namespace floatsweep::io
