@@ -60,6 +60,52 @@ void collect_channels(const std::string& path, hid_t group, const std::string& w
   }
 }
 
+/// The datasets below a table's group: 1-D ones are columns (named by their path below it),
+/// 0-d ones scalars; the index itself is skipped.
+void collect_table(const std::string& path, hid_t group, const std::string& where,
+                   const std::string& prefix, core::Table& table) {
+  for (const std::string& name : h5::link_names(path, group, where)) {
+    const std::string child_where = where + "/" + name;
+    const std::string column = prefix.empty() ? name : prefix + "/" + name;
+    const H5I_type_t type = h5::object_type(path, group, name, child_where);
+    if (type == H5I_GROUP) {
+      h5::Group child = h5::open_group(path, group, name, child_where);
+      collect_table(path, child.get(), child_where, column, table);
+      continue;
+    }
+    if (type != H5I_DATASET || column == table.index.name) continue;
+    std::vector<hsize_t> dims;
+    core::TableColumn c;
+    c.name = column;
+    c.values = h5::read_doubles(path, group, name, child_where, &dims);
+    h5::Dataset d{h5::check_id(H5Dopen2(group, name.c_str(), H5P_DEFAULT), path,
+                               "cannot open " + child_where)};
+    c.units = h5::read_string_attribute(path, d.get(), child_where, "units");
+    (dims.empty() ? table.scalars : table.columns).push_back(std::move(c));
+  }
+}
+
+/// Every group of the case marked as a table (attribute table_index).
+void collect_tables(const std::string& path, hid_t group, const std::string& where,
+                    std::vector<core::Table>& out) {
+  for (const std::string& name : h5::link_names(path, group, where)) {
+    const std::string child_where = where + "/" + name;
+    if (h5::object_type(path, group, name, child_where) != H5I_GROUP) continue;
+    h5::Group child = h5::open_group(path, group, name, child_where);
+    if (!h5::check_tri(H5Aexists(child.get(), "table_index"), path,
+                       "cannot read the attributes of " + child_where)) {
+      continue;
+    }
+    core::Table table;
+    table.path = name;
+    table.index.name = h5::read_string_attribute(path, child.get(), child_where, "table_index");
+    const std::string index_where = child_where + "/" + table.index.name;
+    table.index.values = h5::read_doubles(path, child.get(), table.index.name, index_where);
+    collect_table(path, child.get(), child_where, "", table);
+    out.push_back(std::move(table));
+  }
+}
+
 CaseSummary read_case(const std::string& path, hid_t cases, const std::string& id) {
   const std::string where = "/cases/" + id;
   h5::Group group = h5::open_group(path, cases, id, where);
@@ -74,6 +120,7 @@ CaseSummary read_case(const std::string& path, hid_t cases, const std::string& i
     h5::Group statistics = h5::open_group(path, group.get(), "statistics", statistics_where);
     collect_channels(path, statistics.get(), statistics_where, "", summary.channels);
   }
+  collect_tables(path, group.get(), where, summary.tables);
   return summary;
 }
 

@@ -24,6 +24,7 @@ struct CaseSummary {
   double wall_time_s = 0.0;
   std::string parameters_json;         ///< the case's campaign parameters, a JSON object
   std::vector<ChannelStats> channels;  ///< in the order they were written
+  std::vector<core::Table> tables;     ///< decay cycles, offset curves ... as written
 };
 
 /// Reads every case's status and statistics, cases and channels in the order written.

@@ -161,6 +161,46 @@ void write_spectrum(const Target& t, hid_t spectra, const std::string& spectra_w
                     spectral_density_units(channel.units), h5::Compression::when_large);
 }
 
+// A table (core::Table) as group `path`: its index a dimension scale, every column a 1-D
+// dataset on it (a column name with '/' in groups below), every scalar a 0-d dataset; each
+// with its units.
+void write_table(const Target& t, hid_t case_group, const std::string& case_where,
+                 const core::Table& table) {
+  const std::vector<std::string> parts = split_path(t, table.path, "table path");
+  std::string where = case_where;
+  h5::Group group = ensure_groups(t, case_group, parts, parts.size(), where);
+  const hid_t g = group.get();
+  const std::size_t n = table.index.values.size();
+  const std::vector<hsize_t> dims{n};
+  h5::Dataset index = h5::write_doubles(t.path, g, table.index.name, where + "/" + table.index.name,
+                                        table.index.values, dims, table.index.units);
+  h5::check(H5DSset_scale(index.get(), table.index.name.c_str()), t.path,
+            "cannot make " + where + "/" + table.index.name + " a dimension scale");
+  // what a reader knows a table by: the name of its index
+  h5::write_string_attribute(t.path, g, where, "table_index", table.index.name);
+  for (const core::TableColumn& column : table.columns) {
+    if (column.values.size() != n) {
+      reject(t, "table column " + where + "/" + column.name + " has " +
+                    std::to_string(column.values.size()) + " values, expected " +
+                    std::to_string(n));
+    }
+    const std::vector<std::string> names = split_path(t, column.name, "column name");
+    std::string column_where = where;
+    h5::Group parent = ensure_groups(t, g, names, names.size() - 1, column_where);
+    h5::Dataset d =
+        h5::write_doubles(t.path, parent.get(), names.back(), column_where + "/" + names.back(),
+                          column.values, dims, column.units);
+    if (n > 0) {
+      h5::check(H5DSattach_scale(d.get(), index.get(), 0), t.path,
+                "cannot attach the scale " + table.index.name + " to " + column_where);
+    }
+  }
+  for (const core::TableColumn& scalar : table.scalars) {
+    if (scalar.values.size() != 1) reject(t, "table scalar " + where + "/" + scalar.name);
+    write_scalar(t, g, scalar.name, where, scalar.values.front(), scalar.units);
+  }
+}
+
 void write_case(const Target& t, hid_t cases, const core::CaseResults& result) {
   if (result.id.empty() || result.id.find('/') != std::string::npos || result.id == "." ||
       result.id == "..") {
@@ -198,6 +238,7 @@ void write_case(const Target& t, hid_t cases, const core::CaseResults& result) {
   const bool any_spectrum =
       std::any_of(result.channels.begin(), result.channels.end(),
                   [](const core::ChannelSummary& c) { return !c.spectrum.omega_rad_s.empty(); });
+  for (const core::Table& table : result.tables) write_table(t, g, where, table);
   if (any_spectrum) {
     const std::string spectra_where = where + "/spectra";
     h5::Group spectra = h5::create_group(t.path, g, "spectra", spectra_where);

@@ -74,6 +74,42 @@ std::string format_error(const std::string& error) {
 
 }  // namespace
 
+/// A table's scalars on one line, then its columns, one row per index value (the offset
+/// test's restoring curve; a decay's cycles are in the file, its fit is the line).
+std::string format_table(const core::Table& t) {
+  std::string out = "  " + t.path + ":";
+  for (const core::TableColumn& s : t.scalars) {
+    out += " " + s.name + " " + format_number(s.values.front()) +
+           (s.units.empty() ? std::string() : " " + s.units) + ";";
+  }
+  if (!t.scalars.empty()) {
+    out.back() = '\n';
+    return out + "    (" + std::to_string(t.index.values.size()) + " " + t.index.name + "s in " +
+           t.path + "/)\n";
+  }
+  out += "\n";
+  std::vector<std::string> heads{t.index.name + " [" + t.index.units + "]"};
+  for (const core::TableColumn& c : t.columns) heads.push_back(c.name + " [" + c.units + "]");
+  std::vector<std::size_t> widths;
+  for (const auto& h : heads) widths.push_back(h.size());
+  std::vector<std::vector<std::string>> rows;
+  for (std::size_t i = 0; i < t.index.values.size(); ++i) {
+    std::vector<std::string> row{format_number(t.index.values[i])};
+    for (const core::TableColumn& c : t.columns) row.push_back(format_number(c.values[i]));
+    for (std::size_t k = 0; k < row.size(); ++k) widths[k] = std::max(widths[k], row[k].size());
+    rows.push_back(std::move(row));
+  }
+  auto line = [&](const std::vector<std::string>& cells) {
+    std::string l = "   ";
+    for (std::size_t k = 0; k < cells.size(); ++k)
+      l += " " + std::string(widths[k] - cells[k].size(), ' ') + cells[k];
+    return l + "\n";
+  };
+  out += line(heads);
+  for (const auto& r : rows) out += line(r);
+  return out;
+}
+
 std::string format_summary_table(const std::vector<CaseSummary>& cases) {
   if (cases.empty()) return "no cases\n";
   std::array<std::size_t, kColumns> widths{};
@@ -101,6 +137,7 @@ std::string format_summary_table(const std::vector<CaseSummary>& cases) {
     for (const ChannelStats& channel : summary.channels) {
       out += format_row(channel_row(channel), widths);
     }
+    for (const core::Table& t : summary.tables) out += format_table(t);
   }
   return out;
 }
@@ -122,7 +159,24 @@ std::string format_summary_json(const std::vector<CaseSummary>& cases) {
       }
       json.end_object();
     }
-    json.end_object().end_object();
+    json.end_object();
+    // tables by their path: scalars as numbers, the index and columns as arrays
+    for (const core::Table& t : summary.tables) {
+      json.key(t.path).begin_object();
+      for (const core::TableColumn& s : t.scalars) json.key(s.name).number(s.values.front());
+      for (const core::TableColumn* c : {&t.index}) {
+        json.key(c->name).begin_array();
+        for (const double v : c->values) json.number(v);
+        json.end_array();
+      }
+      for (const core::TableColumn& c : t.columns) {
+        json.key(c.name).begin_array();
+        for (const double v : c.values) json.number(v);
+        json.end_array();
+      }
+      json.end_object();
+    }
+    json.end_object();
   }
   json.end_object().end_object();
   return json.str();

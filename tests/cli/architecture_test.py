@@ -4,6 +4,7 @@
 - every room of engine/ includes only rooms on lower floors of the table "Floors of engine/"
   in docs/architecture.md (no upward or sideways arrow), and every room is in that table;
 - engine/ includes nothing of io/ or scheduler/, io/ nothing of scheduler/;
+- HDF5 is included only under io/;
 - no header has `using namespace`.
 
 Usage: /usr/bin/python3 tests/cli/architecture_test.py [ignored: the binary ctest passes]
@@ -68,6 +69,10 @@ def main():
     up = [p for p in sources("io") for inc in INCLUDE.findall(open(p).read())
           if inc.startswith("scheduler/")]
     check("io/ includes nothing of scheduler/", not up, str(up))
+    hdf5 = [os.path.relpath(p, ROOT) for top in ("engine", "scheduler") for p in sources(top)
+            for inc in INCLUDE.findall(open(p).read()) if inc in ("hdf5.h", "hdf5_hl.h")
+            or inc.startswith("io/h5_")]
+    check("HDF5 only in io/", not hdf5, str(hdf5))
     using = [os.path.relpath(p, ROOT) for top in ("engine", "io", "scheduler")
              for p in sources(top) if p.endswith(".hpp")
              and re.search(r"^\s*using\s+namespace\b", open(p).read(), re.M)]
