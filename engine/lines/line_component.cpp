@@ -13,9 +13,8 @@
 namespace floatsweep::engine::lines {
 namespace {
 
-bool is_lambda(int k) {
-  return k % 8 == 6 || k % 8 == 7;
-}
+// where the element's unknowns sit along the line (rod_element.hpp)
+using Layout = RodLayout;
 
 // Offset (m) of a prescribed end from its rest point at t, before ramping: harmonic
 // a cos(2 pi t / T + phase), or the time series interpolated linearly (held at its ends).
@@ -62,6 +61,8 @@ LineComponent::LineComponent(std::string name, std::vector<LineSegmentSpec> segm
   // catenary_start validates the segments (throws for an empty line)
   const core::VecX u0 = catenary_start(p, 1.0, &t_ref_);
   n_ = static_cast<int>(u0.size());
+  if (n_ != Layout::line_unknowns(elements()))
+    throw std::logic_error("line " + name_ + ": the start is not in the element's layout");
   mean_element_ = total_length_ / elements();
   double weight = 0;
   for (const auto& s : segments_) weight += std::abs(s.rod.wet_weight_n_m) * s.length_m;
@@ -70,48 +71,47 @@ LineComponent::LineComponent(std::string name, std::vector<LineSegmentSpec> segm
   k_b_ = kEndStiffnessFactor * segments_.back().rod.ea_n / length_.back();
   ref_a_ = start_a_m;
   ref_b_ = start_b_m;
-  for (int k = 0; k < kElementDofs; ++k) element_factor_(k) = is_lambda(k) ? t_ref_ : 1.0;
+  for (int k = 0; k < kElementDofs; ++k)
+    element_factor_(k) = Layout::is_multiplier(k) ? t_ref_ : 1.0;
   yardstick_.resize(n_);
   for (int k = 0; k < n_; ++k) {
-    const bool position = !is_lambda(k) && k % 2 == 0;
+    const bool position = Layout::kind(k) == Layout::Kind::position;
     yardstick_(k) = position ? t_ref_ : t_ref_ * mean_element_;
   }
   x0_ = u0;
   for (int k = 0; k < n_; ++k)
-    if (is_lambda(k)) x0_(k) /= t_ref_;
+    if (Layout::is_multiplier(k)) x0_(k) /= t_ref_;
   for (int i = 0; i < 3; ++i) {
-    x0_(2 * i) -= ref_a_(i);
-    x0_(8 * elements() + 2 * i) -= ref_b_(i);
+    x0_(Layout::position(0, i)) -= ref_a_(i);
+    x0_(Layout::position(elements(), i)) -= ref_b_(i);
   }
 }
 
 double LineComponent::magnitude(int k) const {
-  if (is_lambda(k) || k % 2 == 1) return 1.0;
+  if (Layout::kind(k) != Layout::Kind::position) return 1.0;
   double v = x0_(k);
-  const int i = (k % 8) / 2;  // 0 x, 1 y, 2 z
-  if (k < 8) v += ref_a_(i);
-  if (k >= 8 * elements()) v += ref_b_(i);
+  const int i = Layout::component(k);
+  if (k == Layout::position(0, i)) v += ref_a_(i);
+  if (k == Layout::position(elements(), i)) v += ref_b_(i);
   return std::max(1.0, std::abs(v));
 }
 
 std::string LineComponent::unknown_name(int k) const {
-  static const char* kNode[] = {"x", "x'", "y", "y'", "z", "z'", "lambda"};
-  if (k % 8 == 7) return "element " + std::to_string(k / 8) + " lambda_mid";
-  return "node " + std::to_string(k / 8) + " " + kNode[k % 8];
+  return Layout::name(k);
 }
 
 core::VecX LineComponent::internal_rate(const core::VecX& x) const {
   core::VecX u = x.segment(offset_, n_);
   for (int k = 0; k < n_; ++k)
-    if (is_lambda(k)) u(k) *= t_ref_;
+    if (Layout::is_multiplier(k)) u(k) *= t_ref_;
   return u;
 }
 
 core::VecX LineComponent::internal(const core::VecX& x) const {
   core::VecX u = internal_rate(x);
   for (int i = 0; i < 3; ++i) {
-    u(2 * i) += ref_a_(i);
-    u(8 * elements() + 2 * i) += ref_b_(i);
+    u(Layout::position(0, i)) += ref_a_(i);
+    u(Layout::position(elements(), i)) += ref_b_(i);
   }
   return u;
 }
@@ -146,24 +146,23 @@ LineComponent::Target LineComponent::target(const LineEndTarget& e, const core::
 void LineComponent::assemble_end(const LineEndTarget& e, const core::Vec3& r_ref, int node,
                                  double k, const system::State& s, system::Assembly& out) const {
   const Target t = target(e, r_ref, s.q, s.t_s, s.ramp, s.statics);
-  const int local = 8 * node;  // x at local, y at local + 2, z at local + 4
-  const int row = offset_ + local;
-  const core::Vec3 r(s.q(row), s.q(row + 2), s.q(row + 4));  // relative to r_ref
+  auto local = [node](int i) { return Layout::position(node, i); };
+  const core::Vec3 r = node_vector(s.q, node, 0);  // relative to r_ref
   // f: the spring's pull on the attachment; the node gets -f, hence the residual +f
   const core::Vec3 f = k * (r - t.r);
   for (int i = 0; i < 3; ++i) {
-    out.residual(row + 2 * i) += f(i);
-    out.scale(row + 2 * i) += std::abs(f(i));
+    out.residual(offset_ + local(i)) += f(i);
+    out.scale(offset_ + local(i)) += std::abs(f(i));
   }
   if (t.on_body) out.add_residual(*e.body_offset, -t.g.transpose() * f);
   const auto k_blk = static_cast<std::size_t>(block_index(out));
   if (out.block_tangent(k_blk)) {
     solve::ArrowBlock& blk = out.K.blocks[k_blk];
-    for (int i = 0; i < 3; ++i) blk.band(local + 2 * i, local + 2 * i) += k;
+    for (int i = 0; i < 3; ++i) blk.band(local(i), local(i)) += k;
     if (t.on_body) {
       for (int i = 0; i < 3; ++i) {
-        blk.lower_coupling.block<1, 6>(local + 2 * i, *e.body_offset) -= k * t.g.row(i);
-        blk.upper_coupling.block<6, 1>(*e.body_offset, local + 2 * i) -= k * t.g.row(i).transpose();
+        blk.lower_coupling.block<1, 6>(local(i), *e.body_offset) -= k * t.g.row(i);
+        blk.upper_coupling.block<6, 1>(*e.body_offset, local(i)) -= k * t.g.row(i).transpose();
       }
     }
   }
@@ -186,7 +185,7 @@ int LineComponent::block_index(const system::Assembly& out) const {
 void LineComponent::element_state(const system::State& s, int e, ElementState& st) const {
   // read straight from the system state: the lambdas unscaled, the end nodes' offsets
   // restored (internal()), without copying the whole line per evaluation
-  const int base = offset_ + 8 * e;
+  const int base = offset_ + Layout::element_first(e);
   st.u = s.q.segment<kElementDofs>(base).cwiseProduct(element_factor_);
   if (s.statics) {
     st.u_dot.setZero();
@@ -196,8 +195,8 @@ void LineComponent::element_state(const system::State& s, int e, ElementState& s
     st.u_ddot = s.a.segment<kElementDofs>(base).cwiseProduct(element_factor_);
   }
   for (int i = 0; i < 3; ++i) {
-    if (e == 0) st.u(2 * i) += ref_a_(i);
-    if (e == elements() - 1) st.u(8 + 2 * i) += ref_b_(i);
+    if (e == 0) st.u(position_index(i, 0)) += ref_a_(i);
+    if (e == elements() - 1) st.u(position_index(i, 2)) += ref_b_(i);
   }
 }
 
@@ -221,7 +220,7 @@ void LineComponent::assemble(const system::State& s, system::Assembly& out) cons
       for (int g = 0; g < kGaussPoints; ++g) still.velocity[g] = current_.velocity(at[g].z());
       fluid = &still;
     }
-    const int local = 8 * e;
+    const int local = Layout::element_first(e);
     if (!tangent) {
       ElementVector r =
           rod_element_residual(shapes_[seg], segments_[seg].rod, seabed_, st, fluid, dynamic_terms);
@@ -259,24 +258,28 @@ void LineComponent::assemble(const system::State& s, system::Assembly& out) cons
   // those of its unknowns (end offsets included)
   for (std::size_t k = 0; k < node_loads_.size(); ++k) {
     const NodeLoad& p = node_loads_[k];
-    const int row = offset_ + 8 * p.node;
+    auto local = [&p](int i) { return Layout::position(p.node, i); };
     Vec3 u_f = Vec3::Zero(), a_f = Vec3::Zero();
     if (s.statics) {
       if (!current_.empty()) u_f = current_.velocity(node_position(s.q, p.node).z());
     } else if (node_fluid_.size() == node_loads_.size()) {
       std::tie(u_f, a_f) = node_fluid_[k];
     }
-    const Vec3 r_t = s.statics ? Vec3::Zero() : Vec3(s.v(row), s.v(row + 2), s.v(row + 4));
-    const Vec3 r_tt = s.statics ? Vec3::Zero() : Vec3(s.a(row), s.a(row + 2), s.a(row + 4));
+    // the node's velocity and acceleration
+    auto rate = [&](const core::VecX& x) {
+      return Vec3(x(offset_ + local(0)), x(offset_ + local(1)), x(offset_ + local(2)));
+    };
+    const Vec3 r_t = s.statics ? Vec3::Zero() : rate(s.v);
+    const Vec3 r_tt = s.statics ? Vec3::Zero() : rate(s.a);
     const NodeLoadTerms t = node_load_terms(p, r_t, r_tt, u_f, a_f, s.statics);
     for (int i = 0; i < 3; ++i)
-      out.add_residual(row + 2 * i, Eigen::Vector<double, 1>(t.residual(i)));
+      out.add_residual(offset_ + local(i), Eigen::Vector<double, 1>(t.residual(i)));
     if (!tangent || s.statics) continue;
     solve::BandMatrix& m = out.M.blocks[blk].band;
     solve::BandMatrix& c = out.C.blocks[blk].band;
     for (int i = 0; i < 3; ++i) {
-      m(8 * p.node + 2 * i, 8 * p.node + 2 * i) += t.mass_kg;
-      for (int j = 0; j < 3; ++j) c(8 * p.node + 2 * i, 8 * p.node + 2 * j) += t.damping(i, j);
+      m(local(i), local(i)) += t.mass_kg;
+      for (int j = 0; j < 3; ++j) c(local(i), local(j)) += t.damping(i, j);
     }
   }
   assemble_end(end_a_, ref_a_, 0, k_a_, s, out);
@@ -289,9 +292,8 @@ void LineComponent::assemble_end_rotation(const LineEndTarget& e, int node, cons
                                           system::Assembly& out) const {
   const double kr = e.rotational_stiffness_n_m_rad;
   if (!(kr > 0)) return;
-  const int local = 8 * node + 1;  // x' at local, y' at local + 2, z' at local + 4
-  const int row = offset_ + local;
-  const core::Vec3 r1(s.q(row), s.q(row + 2), s.q(row + 4));
+  auto local = [node](int i) { return Layout::tangent(node, i); };
+  const core::Vec3 r1 = node_vector(s.q, node, 1);
   const double len = std::max(r1.norm(), 1e-12);
   const core::Vec3 tau = r1 / len;
   core::Vec3 d = e.direction;
@@ -307,8 +309,8 @@ void LineComponent::assemble_end_rotation(const LineEndTarget& e, int node, cons
   const core::Vec3 g = -(kr / len) * (p * d);  // dE/dr'
   const core::Vec3 f = kr * (tau - d);         // -dE/dd
   for (int i = 0; i < 3; ++i) {
-    out.residual(row + 2 * i) += g(i);
-    out.scale(row + 2 * i) += std::abs(g(i));
+    out.residual(offset_ + local(i)) += g(i);
+    out.scale(offset_ + local(i)) += std::abs(g(i));
   }
   if (pose) out.add_residual(*e.body_offset, -jd.transpose() * f);
   const auto k_blk = static_cast<std::size_t>(block_index(out));
@@ -317,12 +319,12 @@ void LineComponent::assemble_end_rotation(const LineEndTarget& e, int node, cons
                                                   (p * d) * tau.transpose());
     solve::ArrowBlock& blk = out.K.blocks[k_blk];
     for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) blk.band(local + 2 * i, local + 2 * j) += k_tt(i, j);
+      for (int j = 0; j < 3; ++j) blk.band(local(i), local(j)) += k_tt(i, j);
     if (pose) {
       const core::Mat36 k_tb = -(kr / len) * p * jd;  // d g / d q_body
       for (int i = 0; i < 3; ++i) {
-        blk.lower_coupling.block<1, 6>(local + 2 * i, *e.body_offset) += k_tb.row(i);
-        blk.upper_coupling.block<6, 1>(*e.body_offset, local + 2 * i) += k_tb.row(i).transpose();
+        blk.lower_coupling.block<1, 6>(local(i), *e.body_offset) += k_tb.row(i);
+        blk.upper_coupling.block<6, 1>(*e.body_offset, local(i)) += k_tb.row(i).transpose();
       }
     }
   }
@@ -357,8 +359,8 @@ void LineComponent::store_gauss_positions(const core::VecX& q) {
   const core::VecX u = internal(q);
   gauss_at_.resize(static_cast<std::size_t>(elements()));
   for (int e = 0; e < elements(); ++e) {
-    gauss_at_[static_cast<std::size_t>(e)] =
-        gauss_positions(length_[static_cast<std::size_t>(e)], u.segment<kElementDofs>(8 * e));
+    gauss_at_[static_cast<std::size_t>(e)] = gauss_positions(
+        length_[static_cast<std::size_t>(e)], u.segment<kElementDofs>(Layout::element_first(e)));
   }
 }
 
@@ -393,8 +395,8 @@ void LineComponent::end_step(double /*t_s*/, const core::VecX& q, const core::Ve
 template <typename F>
 void LineComponent::for_end_rows(F f) const {
   for (const auto* e : {&end_a_, &end_b_}) {
-    const int row = offset_ + (e == &end_a_ ? 0 : 8 * elements());
-    for (int i = 0; i < 3; ++i) f(row + 2 * i);
+    const int node = e == &end_a_ ? 0 : elements();
+    for (int i = 0; i < 3; ++i) f(offset_ + Layout::position(node, i));
     if (e->body_offset)
       for (int i = 0; i < 6; ++i) f(*e->body_offset + i);
   }
@@ -409,8 +411,7 @@ void LineComponent::interpolate_end_rows(double alpha_f, const core::VecX& q_n,
 core::Vec3 LineComponent::end_offset(const LineEndTarget& e, const core::Vec3& r_ref, int node,
                                      const core::VecX& q_f) const {
   const Target t = target(e, r_ref, q_f, step_.t_f_s, step_.ramp, false);
-  const int row = offset_ + 8 * node;
-  return core::Vec3(q_f(row), q_f(row + 2), q_f(row + 4)) - t.r;
+  return node_vector(q_f, node, 0) - t.r;
 }
 
 void LineComponent::predict(double t_n_s, double h_s, double alpha_f, double ramp,
@@ -429,10 +430,10 @@ void LineComponent::predict(double t_n_s, double h_s, double alpha_f, double ram
     if (h.count == 0) return;
     const core::Vec3 offset = h.count >= 2 ? core::Vec3(2.0 * h.last - h.before) : h.last;
     const Target t = target(e, r_ref, q_f_, step_.t_f_s, ramp, false);
-    const int row = offset_ + 8 * node;
     for (int i = 0; i < 3; ++i) {
+      const int row = offset_ + Layout::position(node, i);
       const double r_f = t.r(i) + offset(i);
-      q(row + 2 * i) = (r_f - alpha_f * q_n(row + 2 * i)) / (1.0 - alpha_f);
+      q(row) = (r_f - alpha_f * q_n(row)) / (1.0 - alpha_f);
     }
   };
   place(end_a_, ref_a_, 0, history_a_);
@@ -474,12 +475,14 @@ double LineComponent::lambda_at(const core::VecX& q, int k) const {
 }
 
 core::Vec3 LineComponent::node_vector(const core::VecX& q, int n, int first) const {
-  const int b = offset_ + 8 * n + first;
-  return core::Vec3(q(b), q(b + 2), q(b + 4));
+  auto at = [&](int i) {
+    return q(offset_ + (first == 0 ? Layout::position(n, i) : Layout::tangent(n, i)));
+  };
+  return core::Vec3(at(0), at(1), at(2));
 }
 
 double LineComponent::node_tension(const core::VecX& q, int n) const {
-  return lambda_at(q, 8 * n + 6) * node_vector(q, n, 1).norm();
+  return lambda_at(q, Layout::node_lambda(n)) * node_vector(q, n, 1).norm();
 }
 
 core::Vec3 LineComponent::node_position(const core::VecX& q, int n) const {
@@ -501,8 +504,8 @@ std::optional<double> LineComponent::end_moment(const LineEndTarget& e, int node
                                                 const core::VecX& q) const {
   const double kr = e.rotational_stiffness_n_m_rad;
   if (!(kr > 0)) return std::nullopt;
-  const int row = offset_ + 8 * node + 1;  // the node's tangent r'
-  const core::Vec3 r1(q(row), q(row + 2), q(row + 4));
+  const core::Vec3 r1 = node_vector(q, node, 1);  // the node's tangent r'
+
   core::Vec3 d = e.direction;
   if (e.kind == model::LineEndKind::body) {
     const bodies::Pose pose = bodies::make_pose(q.segment<6>(*e.body_offset));
@@ -542,7 +545,7 @@ double LineComponent::suspended_length(const core::VecX& q) const {
   double s_node = 0, grounded = 0;
   for (int e = 0; e < elements(); ++e) {
     const double len = length_[static_cast<std::size_t>(e)];
-    const ElementVector ue = u.segment<kElementDofs>(8 * e);
+    const ElementVector ue = u.segment<kElementDofs>(Layout::element_first(e));
     const double kd = seabed_.stiffness_pa_per_m *
                       segments_[static_cast<std::size_t>(segment_[e])].rod.diameter_m;
     for (const auto& [x0, x1] : contact_intervals(len, ue, seabed_.depth_m)) {

@@ -44,8 +44,8 @@
 
 namespace floatsweep::engine::lines {
 
-/// Half-bandwidth of a line's Newton block: an element couples 15 consecutive unknowns.
-inline constexpr int kLineHalfBandwidth = kElementDofs - 1;
+/// Half-bandwidth of a line's Newton block (its element's, RodLayout).
+inline constexpr int kLineHalfBandwidth = RodLayout::kHalfBandwidth;
 
 /// Penalty stiffness of an end, relative to EA / L_e of the end element (-).
 inline constexpr double kEndStiffnessFactor = 1e3;

@@ -205,6 +205,13 @@ std::array<Vec3, kGaussPoints> gauss_positions(double length_m, const ElementVec
   return out;
 }
 
+std::string RodLayout::name(int k) {
+  static const char* kNode[] = {"x", "x'", "y", "y'", "z", "z'", "lambda"};
+  const int n = k / kNodeStride;
+  if (k == mid_lambda(n)) return "element " + std::to_string(n) + " lambda_mid";
+  return "node " + std::to_string(n) + " " + kNode[k % kNodeStride];
+}
+
 void add_seabed(double length_m, const RodProperties& rod, const SeabedContact& seabed,
                 const ElementState& state, bool dynamics, ElementOutput* out,
                 ElementVector* residual) {

@@ -8,7 +8,7 @@
 //   8 x2   9 x2'  10 y2  11 y2'  12 z2  13 z2'  14 lambda2      node 2 (s = L)
 // (the FEAMooring order). A line of N_E elements numbers its 8 (N_E + 1) - 1 unknowns node by
 // node: node n starts at 8 n, the mid lambda of element e sits at 8 e + 7, and element e
-// touches the 15 consecutive unknowns 8 e ... 8 e + 14.
+// touches the 15 consecutive unknowns 8 e ... 8 e + 14 (RodLayout below).
 // s is the UNSTRETCHED arc length (m); ' = d/ds, so |r'| = 1 + strain. Global axes, z up,
 // the mean free surface at z = 0 and the sea floor at z = -depth.
 //
@@ -67,6 +67,7 @@
 #include <Eigen/Dense>
 #include <array>
 #include <stdexcept>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -74,8 +75,44 @@
 
 namespace floatsweep::engine::lines {
 
-inline constexpr int kElementDofs = 15;  ///< unknowns per element
-inline constexpr int kGaussPoints = 4;   ///< Gauss-Legendre points per element
+/// Where the element's unknowns sit (the numbering above), in an element and along a line:
+/// what a line of these elements needs to know of them, as compile-time constants.
+struct RodLayout {
+  /// unknowns from one node to the next along a line: the node's x, x', y, y', z, z', lambda
+  /// and the mid lambda of the element that starts there
+  static constexpr int kNodeStride = 8;
+  static constexpr int kElementUnknowns = 15;  ///< an element's, from its first node's x on
+  /// of a line's Newton block: an element couples kElementUnknowns consecutive unknowns
+  static constexpr int kHalfBandwidth = kElementUnknowns - 1;
+
+  /// unknowns of a line of `elements` elements
+  static constexpr int line_unknowns(int elements) { return kNodeStride * (elements + 1) - 1; }
+  /// the first unknown of element e (node e's x)
+  static constexpr int element_first(int e) { return kNodeStride * e; }
+  /// node n's position component i (0 x, 1 y, 2 z), m, and its tangent component (d/ds), -
+  static constexpr int position(int n, int i) { return kNodeStride * n + 2 * i; }
+  static constexpr int tangent(int n, int i) { return kNodeStride * n + 2 * i + 1; }
+  /// node n's lambda and element e's mid lambda, N
+  static constexpr int node_lambda(int n) { return kNodeStride * n + 6; }
+  static constexpr int mid_lambda(int e) { return kNodeStride * e + 7; }
+
+  enum class Kind { position, tangent, multiplier };
+  /// What unknown k of a line is (of an element too: an element starts at a node). The
+  /// lambdas are the multipliers of the constraint: unknowns in N, their rows in m.
+  static constexpr Kind kind(int k) {
+    const int r = k % kNodeStride;
+    if (r >= 6) return Kind::multiplier;
+    return r % 2 == 0 ? Kind::position : Kind::tangent;
+  }
+  static constexpr bool is_multiplier(int k) { return kind(k) == Kind::multiplier; }
+  /// the component (0 x, 1 y, 2 z) of a position or tangent unknown k
+  static constexpr int component(int k) { return (k % kNodeStride) / 2; }
+  /// "node 3 z'", "element 2 lambda_mid": unknown k of a line
+  static std::string name(int k);
+};
+
+inline constexpr int kElementDofs = RodLayout::kElementUnknowns;  ///< unknowns per element
+inline constexpr int kGaussPoints = 4;  ///< Gauss-Legendre points per element
 
 using Vec3 = Eigen::Vector3d;
 using ElementVector = Eigen::Matrix<double, kElementDofs, 1>;
@@ -84,11 +121,28 @@ using ElementMatrix = Eigen::Matrix<double, kElementDofs, kElementDofs>;
 /// Element index of position component i (0 x, 1 y, 2 z) and Hermite function l (0 r(0),
 /// 1 r'(0), 2 r(L), 3 r'(L)).
 constexpr int position_index(int i, int l) {
-  return (l < 2 ? 0 : 8) + 2 * i + (l % 2);
+  return l % 2 == 0 ? RodLayout::position(l / 2, i) : RodLayout::tangent(l / 2, i);
 }
 /// Element index of lambda at P-node m (0 node 1, 1 mid, 2 node 2).
 constexpr int lambda_index(int m) {
-  return m == 0 ? 6 : (m == 1 ? 7 : 14);
+  return m == 1 ? RodLayout::mid_lambda(0) : RodLayout::node_lambda(m / 2);
+}
+static_assert(position_index(2, 3) == 13 && lambda_index(0) == 6 && lambda_index(1) == 7 &&
+              lambda_index(2) == kElementDofs - 1);
+
+/// The shape functions of the interpolation above at xi in [0, 1], element length length_m:
+/// A_l (the r' functions in m), A_l' (1/m for the r functions), A_l'' (1/m^2, 1/m) for
+/// l = r(0), r'(0), r(L), r'(L), and P_m (-) for lambda at node 1, mid, node 2.
+struct ShapeValues {
+  std::array<double, 4> a, a1, a2;
+  std::array<double, 3> p;
+};
+constexpr ShapeValues shape_values(double length_m, double xi) {
+  const double x2 = xi * xi, x3 = x2 * xi, L = length_m;
+  return {{1 - 3 * x2 + 2 * x3, L * (xi - 2 * x2 + x3), 3 * x2 - 2 * x3, L * (x3 - x2)},
+          {(-6 * xi + 6 * x2) / L, 1 - 4 * xi + 3 * x2, (6 * xi - 6 * x2) / L, 3 * x2 - 2 * xi},
+          {(-6 + 12 * xi) / (L * L), (-4 + 6 * xi) / L, (6 - 12 * xi) / (L * L), (6 * xi - 2) / L},
+          {1 - 3 * xi + 2 * x2, 4 * xi * (1 - xi), xi * (2 * xi - 1)}};
 }
 
 /// Section and hydrodynamic properties of a rod (one line type in water).

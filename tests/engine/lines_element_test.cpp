@@ -182,8 +182,9 @@ TEST_P(LinesElementTangent, EveryTangentEqualsTheFiniteDifferenceJacobian) {
     const ElementMatrix kd = fd_jacobian(L, rod, sb_k, s, &fluid, 0, Part::dynamic_only);
     EXPECT_GT(ok.stiffness_dynamic.norm(), 0) << c.what;
     EXPECT_LT((ok.stiffness_dynamic - kd).norm(), 1e-6 * ok.stiffness_dynamic.norm()) << c.what;
-    // the residual-only kernel of modified Newton computes the same residual, row by row
-    // against the magnitude of the row's terms
+    // the two integrations of the same terms (rod_terms.hpp) agree: the residual-only kernel
+    // of modified Newton (all Gauss points at once) and the full element, row by row against
+    // the magnitude of the row's terms
     const ln::ElementShapes shapes(L);
     for (const bool dynamics : {true, false}) {
       const ElementVector fast = ln::rod_element_residual(shapes, rod, sb, s, &fluid, dynamics);
@@ -318,11 +319,11 @@ namespace {
 
 // An element lying on the floor over its whole length: the residual kernel takes the floor's
 // terms from its own Gauss points (rod_residual.cpp); they equal rod_element's sub-interval
-// integration, with and without dynamics.
+// integration, with and without dynamics and friction.
 TEST(LinesElementResidual, WholeElementOnTheFloorMatchesTheFullElement) {
   const double L = 45.1;
   const auto rod = chain();
-  const auto sb = floor_at(320.0);
+  auto sb = floor_at(320.0);
   ln::ElementState s;
   // node 1 at 4 cm, node 2 at 6 cm into the floor, slopes that keep the cubic below it
   s.u(ln::position_index(0, 0)) = -400.0;
@@ -343,19 +344,58 @@ TEST(LinesElementResidual, WholeElementOnTheFloorMatchesTheFullElement) {
   ASSERT_EQ(parts.front().first, 0.0);
   ASSERT_EQ(parts.front().second, 1.0);
   const ln::ElementShapes shapes(L);
-  for (const bool dynamics : {true, false}) {
-    const ElementVector fast = ln::rod_element_residual(shapes, rod, sb, s, nullptr, dynamics);
-    const auto full = ln::rod_element(L, rod, sb, s, nullptr, dynamics);
-    const ElementVector ref =
-        full.residual_static + (dynamics ? full.residual_dynamic : ElementVector::Zero());
-    // the floor carries this element: its z rows hold the foundation's force
-    EXPECT_GT(std::abs(ref(ln::position_index(2, 0))), 1.0);
-    const double size = 1e-12 * (full.residual_static.cwiseAbs().maxCoeff() +
-                                 full.residual_dynamic.cwiseAbs().maxCoeff());
-    for (int k = 0; k < ln::kElementDofs; ++k) {
-      EXPECT_NEAR(fast(k), ref(k), size + 1e-12 * std::abs(ref(k))) << "row " << k;
+  for (const double friction : {0.0, 0.7}) {
+    sb.friction = friction;
+    for (const bool dynamics : {true, false}) {
+      const ElementVector fast = ln::rod_element_residual(shapes, rod, sb, s, nullptr, dynamics);
+      const auto full = ln::rod_element(L, rod, sb, s, nullptr, dynamics);
+      const ElementVector ref =
+          full.residual_static + (dynamics ? full.residual_dynamic : ElementVector::Zero());
+      // the floor carries this element: its z rows hold the foundation's force
+      EXPECT_GT(std::abs(ref(ln::position_index(2, 0))), 1.0);
+      const double size = 1e-12 * (full.residual_static.cwiseAbs().maxCoeff() +
+                                   full.residual_dynamic.cwiseAbs().maxCoeff());
+      for (int k = 0; k < ln::kElementDofs; ++k) {
+        EXPECT_NEAR(fast(k), ref(k), size + 1e-12 * std::abs(ref(k)))
+            << "friction " << friction << " dynamics " << dynamics << " row " << k;
+      }
     }
   }
+  // the friction acts on the sliding element: its x rows differ with it
+  auto sb_friction = sb, sb_none = sb;
+  sb_friction.friction = 0.7;
+  sb_none.friction = 0.0;
+  const ElementVector with = ln::rod_element_residual(shapes, rod, sb_friction, s, nullptr, true);
+  const ElementVector without = ln::rod_element_residual(shapes, rod, sb_none, s, nullptr, true);
+  EXPECT_GT(std::abs(with(ln::position_index(0, 0)) - without(ln::position_index(0, 0))), 1.0);
+}
+
+// The layout (RodLayout) against the numbering documented in rod_element.hpp: an element's 15
+// unknowns in order, and a line's numbering node by node.
+TEST(LinesElementLayout, DescribesTheDocumentedNumbering) {
+  using L = ln::RodLayout;
+  using K = L::Kind;
+  const K p = K::position, t = K::tangent, m = K::multiplier;
+  const K element[15] = {p, t, p, t, p, t, m, m, p, t, p, t, p, t, m};
+  static_assert(L::kElementUnknowns == 15 && L::kHalfBandwidth == 14);
+  for (int k = 0; k < L::kElementUnknowns; ++k) EXPECT_EQ(L::kind(k), element[k]) << k;
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_EQ(ln::position_index(i, 0), 2 * i);      // x1, y1, z1 at 0, 2, 4
+    EXPECT_EQ(ln::position_index(i, 3), 9 + 2 * i);  // x2', y2', z2' at 9, 11, 13
+    EXPECT_EQ(L::component(ln::position_index(i, 2)), i);
+  }
+  EXPECT_EQ(ln::lambda_index(0), 6);
+  EXPECT_EQ(ln::lambda_index(1), 7);
+  EXPECT_EQ(ln::lambda_index(2), 14);
+  // a line of 20 elements: 21 nodes of 7 unknowns and 20 mid lambdas; the last element ends
+  // with the line's last unknown, node 20's lambda
+  EXPECT_EQ(L::line_unknowns(20), 21 * 7 + 20);
+  EXPECT_EQ(L::element_first(19) + ln::lambda_index(2), L::line_unknowns(20) - 1);
+  EXPECT_EQ(L::node_lambda(20), L::line_unknowns(20) - 1);
+  EXPECT_EQ(L::name(0), "node 0 x");
+  EXPECT_EQ(L::name(L::tangent(3, 2)), "node 3 z'");
+  EXPECT_EQ(L::name(L::node_lambda(2)), "node 2 lambda");
+  EXPECT_EQ(L::name(L::mid_lambda(2)), "element 2 lambda_mid");
 }
 
 }  // namespace
