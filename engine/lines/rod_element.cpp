@@ -8,6 +8,7 @@
 
 #include "engine/core/clones.hpp"
 #include "engine/lines/rod_residual.hpp"
+#include "engine/lines/rod_terms.hpp"
 
 namespace floatsweep::engine::lines {
 
@@ -16,10 +17,6 @@ namespace {
 using Mat3 = Eigen::Matrix3d;
 using Shape = Eigen::Matrix<double, 3, kElementDofs>;  // maps U to a 3-vector field
 
-// Smallest |r'| and |v| used as divisors: a fully collapsed element or exactly zero relative
-// velocity has no direction; the terms that need one vanish there.
-constexpr double kTinyStretch = 1e-12;
-constexpr double kTinySpeed = 1e-14;
 // Floor-crossing roots closer than this to an element end (in xi) are snapped to the end.
 constexpr double kEndSnap = 1e-10;
 // a root of the penetration cubic is located to this width in xi (near double round-off)
@@ -31,13 +28,7 @@ struct ShapeAt {
 };
 
 ShapeAt shape_at(double length, double xi) {
-  const double x2 = xi * xi, x3 = x2 * xi, L = length;
-  const double a[4] = {1 - 3 * x2 + 2 * x3, L * (xi - 2 * x2 + x3), 3 * x2 - 2 * x3, L * (x3 - x2)};
-  const double a1[4] = {(-6 * xi + 6 * x2) / L, 1 - 4 * xi + 3 * x2, (6 * xi - 6 * x2) / L,
-                        3 * x2 - 2 * xi};
-  const double a2[4] = {(-6 + 12 * xi) / (L * L), (-4 + 6 * xi) / L, (6 - 12 * xi) / (L * L),
-                        (6 * xi - 2) / L};
-  const double pm[3] = {1 - 3 * xi + 2 * x2, 4 * xi * (1 - xi), xi * (2 * xi - 1)};
+  const ShapeValues v = shape_values(length, xi);
   ShapeAt s;
   s.n.setZero();
   s.n1.setZero();
@@ -45,12 +36,12 @@ ShapeAt shape_at(double length, double xi) {
   s.p.setZero();
   for (int i = 0; i < 3; ++i) {
     for (int l = 0; l < 4; ++l) {
-      s.n(i, position_index(i, l)) = a[l];
-      s.n1(i, position_index(i, l)) = a1[l];
-      s.n2(i, position_index(i, l)) = a2[l];
+      s.n(i, position_index(i, l)) = v.a[l];
+      s.n1(i, position_index(i, l)) = v.a1[l];
+      s.n2(i, position_index(i, l)) = v.a2[l];
     }
   }
-  for (int m = 0; m < 3; ++m) s.p(lambda_index(m)) = pm[m];
+  for (int m = 0; m < 3; ++m) s.p(lambda_index(m)) = v.p[m];
   return s;
 }
 
@@ -73,20 +64,12 @@ const GaussRule& rule() {
   return r;
 }
 
-// d(c |v| v)/dv = c (|v| I + v v^T / |v|)
-// always inlined: called from the AVX2 clone of rod_element, which would otherwise call
-// this baseline copy once per Gauss point
-[[gnu::always_inline]] inline Mat3 quadratic_drag_jacobian(double c, const Vec3& v) {
-  const double speed = v.norm();
-  if (speed < kTinySpeed) return Mat3::Zero();
-  return c * (speed * Mat3::Identity() + v * v.transpose() / speed);
-}
-
 }  // namespace
 
 ContactIntervals contact_intervals(double length_m, const ElementVector& u, double depth_m) {
   // penetration(xi) = -depth - z(xi) as a cubic c0 + c1 xi + c2 xi^2 + c3 xi^3
-  const double z1 = u(4), t1 = u(5) * length_m, z2 = u(12), t2 = u(13) * length_m;
+  const double z1 = u(position_index(2, 0)), t1 = u(position_index(2, 1)) * length_m;
+  const double z2 = u(position_index(2, 2)), t2 = u(position_index(2, 3)) * length_m;
   const double c[4] = {-depth_m - z1, -t1, -(3 * (z2 - z1) - 2 * t1 - t2),
                        -(2 * (z1 - z2) + t1 + t2)};
   auto pen = [&](double x) { return c[0] + x * (c[1] + x * (c[2] + x * c[3])); };
@@ -212,16 +195,19 @@ std::string RodLayout::name(int k) {
   return "node " + std::to_string(n) + " " + kNode[k % kNodeStride];
 }
 
-void add_seabed(double length_m, const RodProperties& rod, const SeabedContact& seabed,
-                const ElementState& state, bool dynamics, ElementOutput* out,
-                ElementVector* residual) {
+namespace {
+
+// add_seabed, with or without its tangents (out).
+template <bool kTangents>
+void integrate_floor(double length_m, const RodProperties& rod, const SeabedContact& seabed,
+                     const ElementState& state, bool dynamics, ElementOutput* out,
+                     ElementVector* residual) {
   // Exact integration over the parts of the element below the floor plane. The penetration
   // is a cubic in xi, the foundation force times A_l of degree 6: Gauss on each sub-interval
   // integrates it exactly, kink at the touchdown included. The moving interval ends add
   // nothing to the tangent since the penetration is zero there.
   const double L = length_m;
-  const double kd = seabed.stiffness_pa_per_m * rod.diameter_m;  // N/m per m
-  const double cd = seabed.damping_pa_s_per_m * rod.diameter_m;  // N s/m per m
+  const rod_terms::FloorCoefficients fc(seabed, rod.diameter_m);
   // z's Hermite unknowns (element indices of z1, z1', z2, z2'), and x's and y's
   constexpr int kZ[4] = {position_index(2, 0), position_index(2, 1), position_index(2, 2),
                          position_index(2, 3)};
@@ -233,51 +219,38 @@ void add_seabed(double length_m, const RodProperties& rod, const SeabedContact& 
     for (int g = 0; g < kGaussPoints; ++g) {
       const double xi = x0 + (x1 - x0) * rule().xi[g];
       const double wl = rule().w[g] * (x1 - x0) * L;
-      const double x2 = xi * xi, x3 = x2 * xi;
-      const double a[4] = {1 - 3 * x2 + 2 * x3, L * (xi - 2 * x2 + x3), 3 * x2 - 2 * x3,
-                           L * (x3 - x2)};
-      double z = 0.0, z_t = 0.0;
+      const std::array<double, 4> a = shape_values(L, xi).a;
+      double z = 0.0, z_t = 0.0, v[2] = {0.0, 0.0};  // v: the horizontal velocity
       for (int l = 0; l < 4; ++l) {
         z += a[l] * state.u(kZ[l]);
         z_t += a[l] * state.u_dot(kZ[l]);
       }
-      const double delta = -seabed.depth_m - z;
-      // the residual's factor on A_l (internal minus external): -k delta, + c z_t
-      const double f_static = -wl * kd * delta;
-      const double f_dynamic = dynamics ? wl * cd * z_t : 0.0;
+      if (friction)
+        for (int h = 0; h < 2; ++h)
+          for (int l = 0; l < 4; ++l) v[h] += a[l] * state.u_dot(kH[h][l]);
+      rod_terms::FloorTangents t;
+      const rod_terms::Floor f = rod_terms::floor_contact<kTangents>(
+          fc, -seabed.depth_m - z, z_t, v, dynamics, friction, kTangents ? &t : nullptr);
       for (int l = 0; l < 4; ++l) {
-        if (residual) (*residual)(kZ[l]) += (f_static + f_dynamic) * a[l];
-        if (!out) continue;
-        out->residual_static(kZ[l]) += f_static * a[l];
-        if (dynamics) out->residual_dynamic(kZ[l]) += f_dynamic * a[l];
-        for (int k = 0; k < 4; ++k) {
-          out->stiffness_static(kZ[l], kZ[k]) += wl * kd * a[l] * a[k];
-          if (dynamics) out->damping(kZ[l], kZ[k]) += wl * cd * a[l] * a[k];
+        const double wa = wl * a[l];
+        if (residual) {
+          (*residual)(kZ[l]) += wa * (f.fz_static + f.fz_dynamic);
+          if (friction)
+            for (int h = 0; h < 2; ++h) (*residual)(kH[h][l]) += wa * f.fh[h];
         }
-      }
-      if (!friction) continue;
-      // Regularised Coulomb friction against the horizontal velocity v of the line:
-      // -mu N v / sqrt(|v|^2 + v_e^2) per metre, N = k d delta the foundation's normal force
-      double v[2] = {0.0, 0.0};
-      for (int h = 0; h < 2; ++h)
-        for (int l = 0; l < 4; ++l) v[h] += a[l] * state.u_dot(kH[h][l]);
-      const double ve = kFrictionSpeed_m_s;
-      const double s = std::sqrt(v[0] * v[0] + v[1] * v[1] + ve * ve);
-      const double mu_n = seabed.friction * kd * delta;  // N/m
-      for (int h = 0; h < 2; ++h) {
-        const double fh = wl * mu_n * v[h] / s;  // residual: + mu N v / s
-        for (int l = 0; l < 4; ++l) {
-          if (residual) (*residual)(kH[h][l]) += fh * a[l];
-          if (!out) continue;
-          out->residual_dynamic(kH[h][l]) += fh * a[l];
-          for (int k = 0; k < 4; ++k) {
-            // through N: d delta / d z_k = -A_k
-            out->stiffness_dynamic(kH[h][l], kZ[k]) -=
-                wl * seabed.friction * kd * v[h] / s * a[l] * a[k];
-            // through v: d(v_h / s) / d v_j = delta_hj / s - v_h v_j / s^3
-            for (int j = 0; j < 2; ++j) {
-              const double dg = (h == j ? 1.0 / s : 0.0) - v[h] * v[j] / (s * s * s);
-              out->damping(kH[h][l], kH[j][k]) += wl * mu_n * dg * a[l] * a[k];
+        if constexpr (kTangents) {
+          out->residual_static(kZ[l]) += wa * f.fz_static;
+          for (int k = 0; k < 4; ++k) out->stiffness_static(kZ[l], kZ[k]) += wa * t.dfz_dz * a[k];
+          if (!dynamics) continue;
+          out->residual_dynamic(kZ[l]) += wa * f.fz_dynamic;
+          for (int k = 0; k < 4; ++k) out->damping(kZ[l], kZ[k]) += wa * t.dfz_dzt * a[k];
+          if (!friction) continue;
+          for (int h = 0; h < 2; ++h) {
+            out->residual_dynamic(kH[h][l]) += wa * f.fh[h];
+            for (int k = 0; k < 4; ++k) {
+              out->stiffness_dynamic(kH[h][l], kZ[k]) += wa * t.dfh_dz[h] * a[k];
+              for (int j = 0; j < 2; ++j)
+                out->damping(kH[h][l], kH[j][k]) += wa * t.dfh_dv[h][j] * a[k];
             }
           }
         }
@@ -286,6 +259,87 @@ void add_seabed(double length_m, const RodProperties& rod, const SeabedContact& 
   }
 }
 
+}  // namespace
+
+void add_seabed(double length_m, const RodProperties& rod, const SeabedContact& seabed,
+                const ElementState& state, bool dynamics, ElementOutput* out,
+                ElementVector* residual) {
+  if (out)
+    integrate_floor<true>(length_m, rod, seabed, state, dynamics, out, residual);
+  else
+    integrate_floor<false>(length_m, rod, seabed, state, dynamics, out, residual);
+}
+
+namespace {
+
+using Hermite = std::array<double, 4>;  // the 4 Hermite values (or derivatives) at a point
+template <typename T>
+using PerGauss = std::array<T, kGaussPoints>;
+
+// A position-position block of an element in a compact layout, [i][j][4 l + k] for the entry
+// (position_index(i, l), position_index(j, k)): 16 contiguous products per (i, j).
+struct Compact {
+  double v[3][3][16] = {};
+};
+
+// m(i, l; j, k) = sum_g X_g,ij alpha_g,l beta_g,k: the Gauss points' 3 x 3 coefficients (times
+// ds) integrated with products of shape values. Always inlined: called from the AVX2 clone of
+// rod_element, which would otherwise call a baseline copy.
+[[gnu::always_inline]] inline void integrate_block(const PerGauss<Mat3>& x,
+                                                   const PerGauss<Hermite>& alpha,
+                                                   const PerGauss<Hermite>& beta, Compact& m) {
+  double ab[kGaussPoints][16];
+  for (int g = 0; g < kGaussPoints; ++g)
+    for (int l = 0; l < 4; ++l)
+      for (int k = 0; k < 4; ++k) ab[g][4 * l + k] = alpha[g][l] * beta[g][k];
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      for (int t = 0; t < 16; ++t) {
+        double sum = 0.0;
+        for (int g = 0; g < kGaussPoints; ++g) sum += x[g](i, j) * ab[g][t];
+        m.v[i][j][t] += sum;
+      }
+}
+
+// the same for X_g = c_g I
+[[gnu::always_inline]] inline void integrate_diagonal(const PerGauss<double>& c,
+                                                      const PerGauss<Hermite>& alpha,
+                                                      const PerGauss<Hermite>& beta, Compact& m) {
+  double cab[16] = {};
+  for (int g = 0; g < kGaussPoints; ++g)
+    for (int l = 0; l < 4; ++l)
+      for (int k = 0; k < 4; ++k) cab[4 * l + k] += c[g] * alpha[g][l] * beta[g][k];
+  for (int i = 0; i < 3; ++i)
+    for (int t = 0; t < 16; ++t) m.v[i][i][t] += cab[t];
+}
+
+// out(position_index(i, l), position_index(j, k)) += m(i, l; j, k)
+[[gnu::always_inline]] inline void scatter(const Compact& m, ElementMatrix& out) {
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      for (int l = 0; l < 4; ++l)
+        for (int k = 0; k < 4; ++k)
+          out(position_index(i, l), position_index(j, k)) += m.v[i][j][4 * l + k];
+}
+
+// a component-wise field sum_l alpha_l x(position_index(i, l))
+[[gnu::always_inline]] inline Vec3 field(const Hermite& alpha, const ElementVector& x) {
+  Vec3 v;
+  for (int i = 0; i < 3; ++i)
+    v(i) = alpha[0] * x(position_index(i, 0)) + alpha[1] * x(position_index(i, 1)) +
+           alpha[2] * x(position_index(i, 2)) + alpha[3] * x(position_index(i, 3));
+  return v;
+}
+
+// r(position_index(i, l)) += ds f_i alpha_l
+[[gnu::always_inline]] inline void add_force(ElementVector& r, double ds, const double f[3],
+                                             const Hermite& alpha) {
+  for (int i = 0; i < 3; ++i)
+    for (int l = 0; l < 4; ++l) r(position_index(i, l)) += ds * f[i] * alpha[l];
+}
+
+}  // namespace
+
 // AVX2 and baseline clones, as rod_element_residual (rod_residual.cpp).
 FLOATSWEEP_VECTOR_CLONES ElementOutput rod_element(double length_m, const RodProperties& rod,
                                                    const SeabedContact& seabed,
@@ -293,12 +347,7 @@ FLOATSWEEP_VECTOR_CLONES ElementOutput rod_element(double length_m, const RodPro
                                                    const FluidAtGauss* fluid, bool dynamics) {
   if (!(seabed.friction >= 0.0))
     throw std::invalid_argument("rod element: sea-floor friction must be >= 0");
-  const double L = length_m, ea = rod.ea_n, d = rod.diameter_m, rho_w = rod.water_density_kg_m3;
-  const double area = std::numbers::pi * d * d / 4;
-  const double c_n = 0.5 * rho_w * d * rod.cd_normal;
-  const double c_t = 0.5 * rho_w * std::numbers::pi * d * rod.cd_tangential;
-  const Mat3 I = Mat3::Identity();
-  const Vec3 ez = Vec3::UnitZ();
+  const rod_terms::Coefficients coef(rod);
 
   ElementOutput out;
   out.residual_static.setZero();
@@ -309,136 +358,82 @@ FLOATSWEEP_VECTOR_CLONES ElementOutput rod_element(double length_m, const RodPro
   out.mass.setZero();
 
   // Every term is a 3 x 3 (or 3-vector) coefficient times products of the 4 Hermite values
-  // of each component: the loops below touch only those entries (not 3 x 15 shape matrices).
-  const ElementShapes shapes(L);
-  auto pos = [](int i, int l) { return position_index(i, l); };
-  // The position-position blocks accumulate over the Gauss points in a compact layout,
-  // [i][j][4 l + k] for the entry (pos(i, l), pos(j, k)), and go into the 15 x 15 matrices
-  // once per element: each Gauss point's term is then 16 contiguous products per (i, j).
-  struct Compact {
-    double v[3][3][16] = {};
-  };
-  Compact c_kstat, c_kdyn, c_damp, c_mass;
-  auto outer = [](const std::array<double, 4>& alpha, const std::array<double, 4>& beta,
-                  double* ab) {
-    for (int l = 0; l < 4; ++l)
-      for (int k = 0; k < 4; ++k) ab[4 * l + k] = alpha[l] * beta[k];
-  };
-  // m(pos(i, l), pos(j, k)) += X_ij alpha_l beta_k
-  auto add_block = [&](Compact& m, const Mat3& x, const std::array<double, 4>& alpha,
-                       const std::array<double, 4>& beta) {
-    double ab[16];
-    outer(alpha, beta, ab);
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) {
-        const double xij = x(i, j);
-        for (int t = 0; t < 16; ++t) m.v[i][j][t] += xij * ab[t];
-      }
-  };
-  // the same for X = c I
-  auto add_diagonal = [&](Compact& m, double c, const std::array<double, 4>& alpha,
-                          const std::array<double, 4>& beta) {
-    double ab[16];
-    outer(alpha, beta, ab);
-    for (int i = 0; i < 3; ++i)
-      for (int t = 0; t < 16; ++t) m.v[i][i][t] += c * ab[t];
-  };
-  auto scatter = [&](const Compact& m, ElementMatrix& out_m) {
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j)
-        for (int l = 0; l < 4; ++l)
-          for (int k = 0; k < 4; ++k) out_m(pos(i, l), pos(j, k)) += m.v[i][j][4 * l + k];
-  };
-  // residual(pos(i, l)) += f_i alpha_l
-  auto add_force = [&](ElementVector& r, const Vec3& f, const std::array<double, 4>& alpha) {
-    for (int i = 0; i < 3; ++i)
-      for (int l = 0; l < 4; ++l) r(pos(i, l)) += f(i) * alpha[l];
-  };
-  auto field = [&](const std::array<double, 4>& alpha, const ElementVector& x) {
-    Vec3 v;
-    for (int i = 0; i < 3; ++i)
-      v(i) = alpha[0] * x(pos(i, 0)) + alpha[1] * x(pos(i, 1)) + alpha[2] * x(pos(i, 2)) +
-             alpha[3] * x(pos(i, 3));
-    return v;
-  };
-
+  // of each component: only those entries are touched (not 3 x 15 shape matrices). The
+  // position-position blocks are integrated once all Gauss points' coefficients are known.
+  const ElementShapes shapes(length_m);
+  PerGauss<double> k_axial, k_bending;      // times I: lambda ds (N m), EI ds (N m^3)
+  PerGauss<Mat3> k_dynamic, damping, mass;  // d f0 / d (r', r_t, r_tt) ds
+  ElementMatrix& ks = out.stiffness_static;
   for (int g = 0; g < kGaussPoints; ++g) {
     const auto &A = shapes.a[g], &A1 = shapes.a1[g], &A2 = shapes.a2[g];
     const auto& P = shapes.p[g];
     const double wl = shapes.wl[g];  // ds of this point
     const Vec3 r1 = field(A1, state.u), r2 = field(A2, state.u);
-    const double lam = P[0] * state.u(6) + P[1] * state.u(7) + P[2] * state.u(14);
-    const double stretch = std::max(r1.norm(), kTinyStretch);
-    const Vec3 tau = r1 / stretch;
+    double lam = 0.0;
+    for (int m = 0; m < 3; ++m) lam += P[m] * state.u(lambda_index(m));
+    const double stretch = rod_terms::stretch(r1.data());
 
     // ---- static: bending, axial (lambda r'), weight; the constraint
-    add_force(out.residual_static, wl * rod.ei_n_m2 * r2, A2);
-    add_force(out.residual_static, wl * lam * r1, A1);
-    add_force(out.residual_static, wl * rod.wet_weight_n_m * ez, A);
-    const double gv = wl * (stretch * (1 - lam / ea) - 1);
-    for (int m = 0; m < 3; ++m) out.residual_static(lambda_index(m)) += gv * P[m];
+    rod_terms::SectionTangents st;
+    const rod_terms::Section sec =
+        rod_terms::section<true>(coef, r1.data(), r2.data(), lam, stretch, &st);
+    add_force(out.residual_static, wl, sec.f2, A2);
+    add_force(out.residual_static, wl, sec.f1, A1);
+    for (int l = 0; l < 4; ++l) out.residual_static(position_index(2, l)) += wl * sec.f0_z * A[l];
+    for (int m = 0; m < 3; ++m) out.residual_static(lambda_index(m)) += wl * sec.g * P[m];
 
-    ElementMatrix& ks = out.stiffness_static;
-    if (rod.ei_n_m2 != 0.0) add_diagonal(c_kstat, wl * rod.ei_n_m2, A2, A2);
-    add_diagonal(c_kstat, wl * lam, A1, A1);
-    const double cg = wl * (1 - lam / ea);
+    k_axial[g] = wl * st.df1_dr1;
+    k_bending[g] = wl * st.df2_dr2;
     for (int m = 0; m < 3; ++m) {
       for (int i = 0; i < 3; ++i) {
         for (int l = 0; l < 4; ++l) {
-          ks(pos(i, l), lambda_index(m)) += wl * r1(i) * A1[l] * P[m];   // dR/dlambda
-          ks(lambda_index(m), pos(i, l)) += cg * P[m] * tau(i) * A1[l];  // dG/dU
+          const int row = position_index(i, l), lm = lambda_index(m);
+          ks(row, lm) += wl * st.df1_dlambda[i] * A1[l] * P[m];  // dR/dlambda
+          ks(lm, row) += wl * st.dg_dr1[i] * P[m] * A1[l];       // dG/dU
         }
       }
       for (int n = 0; n < 3; ++n)
-        ks(lambda_index(m), lambda_index(n)) -= wl * (stretch / ea) * P[m] * P[n];  // dG/dlambda
+        ks(lambda_index(m), lambda_index(n)) += wl * st.dg_dlambda * P[m] * P[n];  // dG/dlambda
     }
 
     if (!dynamics) continue;
 
     // ---- dynamic: inertia with added mass, fluid inertia, drag
     const Vec3 r_t = field(A, state.u_dot), r_tt = field(A, state.u_ddot);
-    const Vec3 uf = fluid ? fluid->velocity[g] : Vec3::Zero();
+    const Vec3 v = (fluid ? fluid->velocity[g] : Vec3::Zero()) - r_t;  // relative velocity
     const Vec3 af = fluid ? fluid->acceleration[g] : Vec3::Zero();
-    const Mat3 tt = tau * tau.transpose();
-    const Mat3 nn = I - tt;
-    const double ma_n = rho_w * area * rod.ca_normal, ma_t = rho_w * area * rod.ca_tangential;
-    const Mat3 m = rod.mass_per_length_kg_m * I + ma_n * nn + ma_t * tt;
-    const Vec3 v = uf - r_t;
-    const double vt = tau.dot(v);
-    const Vec3 v_n = v - vt * tau;
-    Vec3 qd =
-        rho_w * area * ((1 + rod.ca_normal) * (nn * af) + (1 + rod.ca_tangential) * (tt * af));
-    qd += c_n * v_n.norm() * v_n + c_t * std::abs(vt) * vt * tau;
-    add_force(out.residual_dynamic, wl * (m * r_tt - qd), A);
-
-    add_block(c_mass, wl * m, A, A);
-    // dq/dv for v = u - r_t, so dR/dr_t = +dq/dv
-    const Mat3 dn = quadratic_drag_jacobian(c_n, v_n);
-    const Mat3 dq_dv = dn * nn + 2 * c_t * std::abs(vt) * tt;
-    add_block(c_damp, wl * dq_dv, A, A);
-
-    // Dependence on the direction tau(r'): d tau / d r' = N / |r'|.
-    const Mat3 dtau = nn / stretch;
-    // (Ca_t - Ca_n) tau (tau . b): d/dtau = (tau . b) I + tau b^T
-    auto d_ttb = [&](const Vec3& b) -> Mat3 { return tau.dot(b) * I + tau * b.transpose(); };
-    Mat3 dres_dtau = (ma_t - ma_n) * d_ttb(r_tt);
-    dres_dtau -= rho_w * area * (rod.ca_tangential - rod.ca_normal) * d_ttb(af);
-    dres_dtau -= dn * (-d_ttb(v));  // v_n = v - tau (tau . v)
-    dres_dtau -= c_t * std::abs(vt) * (vt * I + 2 * tau * v.transpose());  // |vt| vt tau
-    add_block(c_kdyn, wl * dres_dtau * dtau, A, A1);
+    const Vec3 tau = r1 / stretch;
+    double f0[3];
+    rod_terms::DynamicTangents dt;
+    rod_terms::dynamic<true>(coef, tau.data(), stretch, r_tt.data(), v.data(), af.data(), f0, &dt);
+    add_force(out.residual_dynamic, wl, f0, A);
+    mass[g] = wl * dt.d_rtt;
+    damping[g] = wl * dt.d_rt;
+    k_dynamic[g] = wl * dt.d_r1;
   }
-  scatter(c_kstat, out.stiffness_static);
+  Compact c_static;
+  integrate_diagonal(k_axial, shapes.a1, shapes.a1, c_static);
+  if (coef.ei_n_m2 != 0.0) integrate_diagonal(k_bending, shapes.a2, shapes.a2, c_static);
+  scatter(c_static, out.stiffness_static);
   if (dynamics) {
-    scatter(c_kdyn, out.stiffness_dynamic);
-    scatter(c_damp, out.damping);
+    Compact c_dynamic, c_damping, c_mass;
+    integrate_block(k_dynamic, shapes.a, shapes.a1, c_dynamic);
+    integrate_block(damping, shapes.a, shapes.a, c_damping);
+    integrate_block(mass, shapes.a, shapes.a, c_mass);
+    scatter(c_dynamic, out.stiffness_dynamic);
+    scatter(c_damping, out.damping);
     scatter(c_mass, out.mass);
   }
 
-  if (seabed.enabled) add_seabed(L, rod, seabed, state, dynamics, &out);
+  if (seabed.enabled) add_seabed(length_m, rod, seabed, state, dynamics, &out);
 
-  const Vec3 t0(state.u(1), state.u(3), state.u(5)), t1(state.u(9), state.u(11), state.u(13));
-  out.tension_start_n = state.u(6) * t0.norm();
-  out.tension_end_n = state.u(14) * t1.norm();
+  // the true tension lambda |r'| at the nodes
+  auto tangent = [&](int l) {
+    return Vec3(state.u(position_index(0, l)), state.u(position_index(1, l)),
+                state.u(position_index(2, l)));
+  };
+  out.tension_start_n = state.u(lambda_index(0)) * tangent(1).norm();
+  out.tension_end_n = state.u(lambda_index(2)) * tangent(3).norm();
   return out;
 }
 

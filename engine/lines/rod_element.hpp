@@ -1,6 +1,8 @@
 #pragma once
 // One finite element of Garrett's extensible rod (theory-notes section 3), as a pure function
-// of its unknowns. Everything the line model assembles comes from here.
+// of its unknowns. Everything the line model assembles comes from here. The terms below are
+// written once, at a point, in rod_terms.hpp; rod_element integrates them with their tangents,
+// rod_element_residual (rod_residual.hpp) the residual alone.
 //
 // ---------------------------------------------------------------- unknowns (15), in order
 //   0 x1   1 x1'   2 y1   3 y1'   4 z1   5 z1'   6 lambda1      node 1 (s = 0)

@@ -1,9 +1,10 @@
 #pragma once
 // The residual of one rod element alone, fast: what modified Newton evaluates in every
-// iteration between factorisations (rod_element.hpp computes the same residual together
-// with its six 15 x 15 tangents; a test holds the two equal). The Hermite and Lagrange shape
-// values at the Gauss points depend only on the element length and are precomputed, and
-// each position component uses only its 4 Hermite unknowns instead of 3 x 15 matrices.
+// iteration between factorisations. rod_element.hpp integrates the same terms (rod_terms.hpp)
+// together with its six 15 x 15 tangents; this kernel integrates them at all Gauss points at
+// once. The Hermite and Lagrange shape values at the Gauss points depend only on the element
+// length and are precomputed, and each position component uses only its 4 Hermite unknowns
+// instead of 3 x 15 matrices.
 
 #include <array>
 
