@@ -101,6 +101,9 @@ void collect_tables(const std::string& path, hid_t group, const std::string& whe
     table.index.name = h5::read_string_attribute(path, child.get(), child_where, "table_index");
     const std::string index_where = child_where + "/" + table.index.name;
     table.index.values = h5::read_doubles(path, child.get(), table.index.name, index_where);
+    h5::Dataset index{h5::check_id(H5Dopen2(child.get(), table.index.name.c_str(), H5P_DEFAULT),
+                                   path, "cannot open " + index_where)};
+    table.index.units = h5::read_string_attribute(path, index.get(), index_where, "units");
     collect_table(path, child.get(), child_where, "", table);
     out.push_back(std::move(table));
   }

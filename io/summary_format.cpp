@@ -101,9 +101,12 @@ std::string format_table(const core::Table& t) {
   }
   auto line = [&](const std::vector<std::string>& cells) {
     std::string l = "   ";
-    for (std::size_t k = 0; k < cells.size(); ++k)
-      l += " " + std::string(widths[k] - cells[k].size(), ' ') + cells[k];
-    return l + "\n";
+    for (std::size_t k = 0; k < cells.size(); ++k) {
+      l.append(1 + widths[k] - cells[k].size(), ' ');  // right-aligned numbers
+      l.append(cells[k]);
+    }
+    l.push_back('\n');
+    return l;
   };
   out += line(heads);
   for (const auto& r : rows) out += line(r);

@@ -33,8 +33,10 @@ core::Table decay_table(const Recorder& recorder, const model::Case& c, const co
   core::Table t;
   t.path = "decay";
   t.index = {"cycle", "", {}};
-  t.columns = {
-      {"time", "s", {}}, {"period", "s", {}}, {"amplitude", unit, {}}, {"damping_ratio", "", {}}};
+  t.columns = {{"time", "s", {}},
+               {"period", "s", {}},
+               {"amplitude", unit, {}},
+               {"cycle_damping_ratio", "", {}}};
   for (std::size_t n = 0; n < d.cycles.size(); ++n) {
     t.index.values.push_back(static_cast<double>(n + 1));
     t.columns[0].values.push_back(d.cycles[n].time_s);

@@ -73,6 +73,7 @@
 #include <utility>
 #include <vector>
 
+#include "engine/core/types.hpp"
 #include "engine/model/model.hpp"
 
 namespace floatsweep::engine::lines {
@@ -116,7 +117,7 @@ struct RodLayout {
 inline constexpr int kElementDofs = RodLayout::kElementUnknowns;  ///< unknowns per element
 inline constexpr int kGaussPoints = 4;  ///< Gauss-Legendre points per element
 
-using Vec3 = Eigen::Vector3d;
+using core::Vec3;  // the one Vec3 (core/types.hpp)
 using ElementVector = Eigen::Matrix<double, kElementDofs, 1>;
 using ElementMatrix = Eigen::Matrix<double, kElementDofs, kElementDofs>;
 

@@ -138,7 +138,8 @@ def offset(fs, folder):
     got = summary.get("offset", {}).get("restoring_force", [])
     check("offset: summary --json has the curve", len(got) == len(offsets) and
           abs(got[-1] - force[-1]) < 1e-6 * abs(force[-1]), got)
-    check("offset: summary shows the curve", "restoring_force [N]" in text, text)
+    check("offset: summary shows the curve", "restoring_force [N]" in text and "offset [m]" in text,
+          text)
     out, summary, _ = run_case(fs, folder, "offset-dir", "{type: offset, body: box, "
                                "direction: 90, offsets: [0, 3]}")
     with h5py.File(out, "r") as f:
