@@ -544,7 +544,7 @@ TEST(CaseReaderErrors, DecayKeysOnADynamicAnalysis) {
   EXPECT_EQ(e.where().line, line_of(text, "dof: surge"));
   EXPECT_EQ(e.where().column, 3);
   EXPECT_EQ(e.where().key_path, "analysis.dof");
-  EXPECT_CONTAINS(e.expected(), "in a dynamic analysis (body, dof and offset are for type: decay)");
+  EXPECT_CONTAINS(e.expected(), "in a dynamic analysis (body, dof and offset are for type: decay or offset)");
 }
 
 TEST(CaseReaderErrors, DecayWithoutOffset) {
