@@ -103,6 +103,16 @@ void read_offset(const YamlNode& a, model::Analysis& an, const model::Case& c) {
     an.offsets.push_back(rotation ? deg_to_rad(x) : x);
   }
   if (an.offsets.empty()) list.fail("at least one offset (" + unit + ")", "an empty list");
+  // hold: the body's other DOFs kept at their equilibrium (a mooring stiffness with the
+  // body's other motions suppressed, as the OC3 definition linearises it)
+  if (auto hold = a.find("hold")) {
+    for (const auto& h : hold->items("a list of DOF names")) {
+      const int dof = static_cast<int>(h.as_enum(dof_names()));
+      const bool moved = an.offset_direction_rad ? dof < 2 : dof == an.offset_dof;
+      if (moved) h.fail("a DOF other than the one the offset moves", "'" + h.as_string() + "'");
+      an.offset_hold.push_back(dof);
+    }
+  }
 }
 
 }  // namespace
@@ -110,7 +120,7 @@ void read_offset(const YamlNode& a, model::Analysis& an, const model::Case& c) {
 model::Analysis read_analysis(const YamlNode& a, const model::Case& c) {
   a.expect_map("a mapping {type, duration, time_step, ...}");
   a.check_keys({"type", "duration", "time_step", "ramp", "output_interval", "interaction",
-                "wave_drift", "body", "dof", "offset", "direction", "offsets", "integrator",
+                "wave_drift", "body", "dof", "offset", "direction", "offsets", "hold", "integrator",
                 "newton"});
   model::Analysis an;
   an.where = a.where();
@@ -124,8 +134,8 @@ model::Analysis read_analysis(const YamlNode& a, const model::Case& c) {
   }
   if (an.type == model::AnalysisType::decay) {
     read_decay(a, an, c);
-    for (const char* k : {"direction", "offsets"})
-      a.forbid(k, "in a decay analysis (direction and offsets are for type: offset)");
+    for (const char* k : {"direction", "offsets", "hold"})
+      a.forbid(k, "in a decay analysis (direction, offsets and hold are for type: offset)");
   } else if (an.type == model::AnalysisType::offset) {
     read_offset(a, an, c);
     a.forbid("offset", "in an offset analysis (it takes a list: offsets)");
@@ -133,7 +143,8 @@ model::Analysis read_analysis(const YamlNode& a, const model::Case& c) {
     const std::string why = std::string("in a ") +
                             (an.type == model::AnalysisType::statics ? "static" : "dynamic") +
                             " analysis (body, dof and offset are for type: decay or offset)";
-    for (const char* k : {"body", "dof", "offset", "direction", "offsets"}) a.forbid(k, why);
+    for (const char* k : {"body", "dof", "offset", "direction", "offsets", "hold"})
+      a.forbid(k, why);
   }
   an.interaction = static_cast<model::Interaction>(
       a.enum_or("interaction", {"none", "iteration", "combined"}, 2));

@@ -33,6 +33,9 @@ core::Table offset_test(const build::System& sys, const model::Case& c,
     dir(b + an.offset_dof) = 1.0;
     options.hold.push_back(b + an.offset_dof);
   }
+  // the body's other DOFs the case holds at their equilibrium
+  std::vector<int> fixed_others;
+  for (const int dof : an.offset_hold) fixed_others.push_back(b + dof);
   core::Table t;
   t.path = "offset";
   t.index = {"offset", rotation ? "rad" : "m", an.offsets};
@@ -53,9 +56,14 @@ core::Table offset_test(const build::System& sys, const model::Case& c,
   for (const double o : an.offsets) {
     // the held coordinates at the equilibrium plus the offset, the others from the last
     for (const int i : options.hold) q(i) = q_equilibrium(i) + o * dir(i);
+    StaticOptions held = options;
+    for (const int i : fixed_others) {
+      q(i) = q_equilibrium(i);
+      held.hold.push_back(i);
+    }
     StaticResult r;
     try {
-      r = solve_statics(sys, q, options);
+      r = solve_statics(sys, q, held);
     } catch (const core::NumericalError& e) {
       std::ostringstream d;
       d << "offset test, at an offset of " << o << (rotation ? " rad" : " m") << ": " << e.detail();

@@ -297,6 +297,7 @@ struct Analysis {
   int offset_dof = 0;                          ///< 0..5, when no direction
   std::optional<double> offset_direction_rad;  ///< horizontal direction from x, counter-clockwise
   std::vector<double> offsets;                 ///< m, or rad for a rotational DOF
+  std::vector<int> offset_hold;  ///< the body's other DOFs held at their equilibrium (0..5)
   // integrator and Newton (case-file extensions, see docs/usage.md)
   double rho_infinity = 1.0;       ///< generalised-alpha spectral radius; 1 = trapezoidal
   double newton_tolerance = 1e-8;  ///< relative residual (kLineNewtonTolerance with lines)

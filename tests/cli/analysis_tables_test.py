@@ -153,6 +153,11 @@ def bad(fs, folder):
     case = write(folder, "bad", "{type: offset, body: box, dof: heave, offsets: [1]}")
     r = run([fs, "validate", case])
     check("offset of a fixed DOF is refused", r.returncode != 0 and "heave" in r.stderr, r.stderr)
+    case = write(folder, "bad3", "{type: offset, body: box, dof: surge, offsets: [1], "
+                 "hold: [surge]}")
+    r = run([fs, "validate", case])
+    check("holding the DOF the offset moves is refused", r.returncode != 0 and "hold" in r.stderr,
+          r.stderr)
     case = write(folder, "bad2", "{type: offset, body: box, dof: surge, offsets: []}")
     r = run([fs, "validate", case])
     check("an empty list of offsets is refused", r.returncode != 0 and "offsets" in r.stderr,
