@@ -1,7 +1,12 @@
 #pragma once
 // Static equilibrium of the whole system under the mean loads: Newton on R(q, 0, 0) = 0 with
-// a backtracking line search. A coordinate with no restoring at all (a free yaw) and no load
-// on it is neutral: it stays where the case put it, and the result says so.
+// the exact tangent, globalised by a backtracking (Armijo) line search on the merit
+// 1/2 sum_i (R_i / s_i)^2, s_i the row's yardstick at the start of the iteration
+// (docs/theory.md section 6). Converged when every free row's residual is within the
+// tolerance of its yardstick (time::scaled_residual), or within the round-off of the
+// coordinates it depends on (|R_i| <= tol s_i + 4 eps sum_j |K_ij| |q_j|: no representable
+// state is better). A coordinate with no restoring at all (a free yaw) and no load on it is
+// neutral: it stays where the case put it, and the result says so.
 
 #include <string>
 #include <vector>
@@ -22,10 +27,14 @@ struct StaticResult {
   int iterations = 0;
   double scaled_residual = 0.0;
   std::vector<std::string> neutral;  ///< coordinates held because nothing restores them
+  /// The scaled residual at the start of each iteration (history.size() == iterations + 1)
+  /// and the step length the line search took in each (1: a full Newton step).
+  std::vector<double> history, steps;
 };
 
 /// Throws core::NumericalError (time 0, the coordinate) when there is no equilibrium: an
-/// unbalanced load on a coordinate without restoring, or no convergence.
+/// unbalanced load on a coordinate without restoring, no step that lowers the merit, or no
+/// convergence.
 StaticResult solve_statics(const system::System& sys, const core::VecX& q_start,
                            StaticOptions options = {});
 

@@ -113,7 +113,16 @@ void BodyComponent::add_loads(const system::State& s, system::Assembly& out) con
   core::Vec6 generalised;
   generalised.head<3>() = load.head<3>();
   generalised.tail<3>() = generalised_moment(pose, load.tail<3>());
-  out.add_residual(offset_, -generalised);
+  out.residual.segment<6>(offset_) -= generalised;
+  // measured as vectors: a force along x still sets the scale of the y and z rows
+  out.scale.segment<6>(offset_) +=
+      point_force_yardstick(core::Vec3::Zero(), load.head<3>()) + moment_yardstick(load.tail<3>());
+  // the moment stays fixed in global axes while the angles turn (the force acts at the
+  // reference point and does not depend on them)
+  if (out.body_tangent()) {
+    out.K.body.block<6, 3>(offset_, offset_ + 3).bottomRows<3>() -=
+        generalised_moment_derivative(pose, load.tail<3>());
+  }
 }
 
 }  // namespace floatsweep::engine::bodies

@@ -28,8 +28,22 @@ core::Mat36 point_jacobian(const Pose& pose, const core::Vec3& p);
 /// point p while the body rotates; only the angle block is non-zero.
 core::Mat6 point_hessian(const Pose& pose, const core::Vec3& p, const core::Vec3& f);
 
-/// ( d(R E_b)/d angles ) is not needed: a moment m (global, N m) has the generalised force
-/// (R E_b)^T m on the angles (virtual work with omega_global = R E_b angle-rates).
+/// A moment m (global, N m) has the generalised force (R E_b)^T m on the angles (virtual work
+/// with omega_global = R E_b angle-rates).
 core::Vec3 generalised_moment(const Pose& pose, const core::Vec3& m_global);
+
+/// d((R E_b)^T m)/d(roll, pitch, yaw) for a fixed global moment m (N m/rad): column k is
+/// (d(R E_b)/d angle_k)^T m. The stiffness of a moment that does not turn with the body.
+core::Mat3 generalised_moment_derivative(const Pose& pose, const core::Vec3& m_global);
+
+/// The convergence yardstick (system::Assembly::scale) of a force f (global, N) held at body
+/// point p (body axes, m): |f| on each translation row and |f| |p| on each angle row, the
+/// largest moment f can have about the reference point. Unlike the components of G^T f it
+/// does not vanish when the force is parallel to an axis or to its arm (a radial mooring
+/// line has no yaw moment: the yaw row's terms are round-off, and so would be its yardstick).
+core::Vec6 point_force_yardstick(const core::Vec3& p, const core::Vec3& f);
+
+/// The same for a moment m (global, N m): |m| on each angle row.
+core::Vec6 moment_yardstick(const core::Vec3& m);
 
 }  // namespace floatsweep::engine::bodies

@@ -64,8 +64,16 @@ void Spring::assemble(const system::State& s, system::Assembly& out) const {
   const core::Mat3 df_dw = c_n_s_m_ * e * e.transpose();
 
   // Residual = -generalised applied force: end a gets -G_a^T F, end b gets +G_b^T F.
-  if (a_.offset) out.add_residual(*a_.offset, -ka.g.transpose() * f);
-  if (b_.offset) out.add_residual(*b_.offset, kb.g.transpose() * f);
+  // Measured as a force at its arm (bodies::point_force_yardstick): a spring along an axis
+  // or through the reference point still sets the scale of the other rows.
+  if (a_.offset) {
+    out.residual.segment<6>(*a_.offset) -= ka.g.transpose() * f;
+    out.scale.segment<6>(*a_.offset) += bodies::point_force_yardstick(a_.point_m, f);
+  }
+  if (b_.offset) {
+    out.residual.segment<6>(*b_.offset) += kb.g.transpose() * f;
+    out.scale.segment<6>(*b_.offset) += bodies::point_force_yardstick(b_.point_m, f);
+  }
   if (!out.body_tangent()) return;
 
   const SpringEnd* ends[2] = {&a_, &b_};

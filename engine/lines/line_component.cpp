@@ -70,6 +70,11 @@ LineComponent::LineComponent(std::string name, std::vector<LineSegmentSpec> segm
   k_b_ = kEndStiffnessFactor * segments_.back().rod.ea_n / length_.back();
   ref_a_ = start_a_m;
   ref_b_ = start_b_m;
+  auto rest_rotation = [](const LineEndTarget& e) {
+    return bodies::rotation_matrix(bodies::EulerAngles{e.body_q0(3), e.body_q0(4), e.body_q0(5)});
+  };
+  rest_rotation_a_ = rest_rotation(end_a_);
+  rest_rotation_b_ = rest_rotation(end_b_);
   for (int k = 0; k < kElementDofs; ++k) element_factor_(k) = is_lambda(k) ? t_ref_ : 1.0;
   yardstick_.resize(n_);
   for (int k = 0; k < n_; ++k) {
@@ -131,10 +136,12 @@ LineComponent::Target LineComponent::target(const LineEndTarget& e, const core::
       break;
     case model::LineEndKind::body: {
       const bodies::Pose pose = bodies::make_pose(q.segment<6>(*e.body_offset));
-      // the body's displacement first, so that a body at rest gives exactly zero
-      t.r = (q.segment<3>(*e.body_offset) - e.body_q0.head<3>()) +
-            (bodies::point_position(pose, e.point_m) - q.segment<3>(*e.body_offset)) -
-            (r_ref - e.body_q0.head<3>());
+      // (x - x0) + (R - R0) p: r_ref is x0 + R0 p (to its rounding), and each difference is
+      // formed before it meets the other terms, so that a body at rest gives exactly zero
+      // and a small motion carries the round-off of the motion, not of |x| or |p| (times
+      // the end stiffness, 1e3 EA / L_e, that round-off is the residual's floor)
+      const core::Mat3& r0 = &e == &end_a_ ? rest_rotation_a_ : rest_rotation_b_;
+      t.r = (q.segment<3>(*e.body_offset) - e.body_q0.head<3>()) + (pose.rot.R - r0) * e.point_m;
       t.g = bodies::point_jacobian(pose, e.point_m);
       t.on_body = true;
       break;
@@ -155,7 +162,16 @@ void LineComponent::assemble_end(const LineEndTarget& e, const core::Vec3& r_ref
     out.residual(row + 2 * i) += f(i);
     out.scale(row + 2 * i) += std::abs(f(i));
   }
-  if (t.on_body) out.add_residual(*e.body_offset, -t.g.transpose() * f);
+  if (t.on_body) {
+    // The body's rows measure the line's pull as the body point's force at its arm
+    // (bodies::point_force_yardstick), and by the line's reference tension as well, as the
+    // line's own rows are: the end spring carries nothing at the catenary start, where its
+    // node sits on the point, and a body row that only the line acts on needs a yardstick.
+    out.residual.segment<6>(*e.body_offset) -= t.g.transpose() * f;
+    out.scale.segment<6>(*e.body_offset) +=
+        bodies::point_force_yardstick(e.point_m, f) +
+        bodies::point_force_yardstick(e.point_m, core::Vec3(t_ref_, 0.0, 0.0));
+  }
   const auto k_blk = static_cast<std::size_t>(block_index(out));
   if (out.block_tangent(k_blk)) {
     solve::ArrowBlock& blk = out.K.blocks[k_blk];
@@ -299,7 +315,7 @@ void LineComponent::assemble_end_rotation(const LineEndTarget& e, int node, cons
   std::optional<bodies::Pose> pose;
   if (e.kind == model::LineEndKind::body) {
     pose = bodies::make_pose(s.q.segment<6>(*e.body_offset));
-    d = bodies::point_position(*pose, e.direction) - pose->q.head<3>();
+    d = pose->rot.R * e.direction;
     jd = bodies::point_jacobian(*pose, e.direction);
     jd.leftCols<3>().setZero();  // a direction does not move with the body's translation
   }
@@ -310,7 +326,11 @@ void LineComponent::assemble_end_rotation(const LineEndTarget& e, int node, cons
     out.residual(row + 2 * i) += g(i);
     out.scale(row + 2 * i) += std::abs(g(i));
   }
-  if (pose) out.add_residual(*e.body_offset, -jd.transpose() * f);
+  if (pose) {
+    // each angle's term of -J_d^T f is at most |f| (|d| = 1)
+    out.residual.segment<6>(*e.body_offset) -= jd.transpose() * f;
+    out.scale.segment<6>(*e.body_offset) += bodies::moment_yardstick(f);
+  }
   const auto k_blk = static_cast<std::size_t>(block_index(out));
   if (out.block_tangent(k_blk)) {
     const core::Mat3 k_tt = (kr / (len * len)) * (tau.dot(d) * p + tau * (p * d).transpose() +
@@ -505,8 +525,7 @@ std::optional<double> LineComponent::end_moment(const LineEndTarget& e, int node
   const core::Vec3 r1(q(row), q(row + 2), q(row + 4));
   core::Vec3 d = e.direction;
   if (e.kind == model::LineEndKind::body) {
-    const bodies::Pose pose = bodies::make_pose(q.segment<6>(*e.body_offset));
-    d = bodies::point_position(pose, e.direction) - pose.q.head<3>();  // R d_b, as assembled
+    d = bodies::make_pose(q.segment<6>(*e.body_offset)).rot.R * e.direction;  // as assembled
   }
   return kr * r1.normalized().cross(d).norm();
 }

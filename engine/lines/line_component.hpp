@@ -179,6 +179,8 @@ class LineComponent : public system::Component {
   double t_ref_ = 1.0;
   double k_a_ = 0.0, k_b_ = 0.0;  ///< end penalty stiffnesses, N/m
   core::Vec3 ref_a_, ref_b_;      ///< r_ref of the ends (global, m)
+  /// R at the body's initial angles (body ends; the identity's rotation otherwise)
+  core::Mat3 rest_rotation_a_, rest_rotation_b_;
   core::VecX x0_;
   /// per element unknown: its factor between system and element units (T_ref for lambda)
   ElementVector element_factor_ = ElementVector::Ones();
