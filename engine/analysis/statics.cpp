@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "engine/core/errors.hpp"
 #include "engine/solve/linear_solver.hpp"
@@ -78,19 +80,12 @@ bool at_round_off(const system::Assembly& a, const core::VecX& q, const std::vec
   return true;
 }
 
-}  // namespace
-
-StaticResult solve_statics(const system::System& sys, const core::VecX& q_start,
-                           StaticOptions options) {
-  StaticResult out;
-  core::VecX q = q_start;
-  std::vector<bool> held = sys.fixed();
-  Evaluation e{sys.make_assembly()};
-  evaluate(sys, q, held, e);
-
-  // Neutral body coordinates: nothing restores them at the start (a line coordinate always
-  // has its element's terms).
-  const solve::ArrowMatrix& k = e.assembly.K;
+// Coordinates that nothing restores at the start (no term at all in their row or column of K;
+// a line coordinate always has its element's terms) and no load acts on: held, and named in
+// `neutral`. A load on one is an error: the body drifts away.
+void hold_neutral(const system::System& sys, const system::Assembly& a, double tolerance,
+                  std::vector<bool>& held, std::vector<std::string>& neutral) {
+  const solve::ArrowMatrix& k = a.K;
   double kmax = k.body.size() > 0 ? k.body.cwiseAbs().maxCoeff() : 0.0;
   for (const auto& blk : k.blocks) {
     if (blk.lower_coupling.size() == 0) continue;
@@ -104,35 +99,135 @@ StaticResult solve_statics(const system::System& sys, const core::VecX& q_start,
       row = std::max({row, blk.lower_coupling.col(i).cwiseAbs().maxCoeff(),
                       blk.upper_coupling.row(i).cwiseAbs().maxCoeff()});
     }
-    if (row <= kNeutralRow * kmax) {
-      if (std::abs(e.assembly.residual(i)) > options.tolerance * (e.assembly.scale(i) + 1.0)) {
-        std::ostringstream d;
-        d << "a mean load of " << -e.assembly.residual(i)
-          << " (N or N m) with nothing to restore it: the body drifts away; add stiffness or a "
-             "mooring, or fix the DOF";
-        throw core::NumericalError(0.0, sys.dof_name(i), d.str());
-      }
-      held[static_cast<std::size_t>(i)] = true;
-      out.neutral.push_back(sys.dof_name(i));
+    if (row > kNeutralRow * kmax) continue;
+    if (std::abs(a.residual(i)) > tolerance * (a.scale(i) + 1.0)) {
+      std::ostringstream d;
+      d << "a mean load of " << -a.residual(i)
+        << " (N or N m) with nothing to restore it: the body drifts away; add stiffness or a "
+           "mooring, or fix the DOF";
+      throw core::NumericalError(0.0, sys.dof_name(i), d.str());
     }
+    held[static_cast<std::size_t>(i)] = true;
+    neutral.push_back(sys.dof_name(i));
   }
+}
+
+// Deuflhard's error-oriented damping of Newton's method (NLEQ-ERR; Deuflhard 2004, Newton
+// Methods for Nonlinear Problems, section 3.3). A step lambda along the correction dq =
+// K(q)^-1 R(q) is accepted when the simplified correction at the trial point, dq_bar =
+// K(q)^-1 R(q - lambda dq), is smaller than dq (restricted natural monotonicity,
+// |dq_bar| < (1 - lambda / 4) |dq|), both measured against the coordinates' sizes. It is
+// measured in the coordinates, not in the residual: a line's end spring (1e3 EA / L_e) turns
+// the second-order path of a body point over a Newton step into a residual of 1e5 N and
+// more, which defeats a merit function of the residual (full steps cut to a tenth iteration
+// after iteration, the strict-decrease search the statics had), while it maps back through
+// K^-1 to the millimetres the node is off its point.
+class DampedNewton {
+ public:
+  DampedNewton(const system::System& sys, const std::vector<bool>& held, solve::SolverKind kind)
+      : sys_(sys),
+        held_(held),
+        solver_(kind),
+        trial_eval_{sys.make_assembly()},
+        kept_eval_{sys.make_assembly()} {}
+
+  /// One damped Newton step from (q, e), both replaced by the accepted point. Returns lambda.
+  double step(int it, core::VecX& q, Evaluation& e) {
+    if (auto bad = solver_.factor(e.assembly.K, held_)) {
+      throw core::NumericalError(0.0, sys_.dof_name(*bad),
+                                 "static equilibrium: the stiffness matrix is singular here "
+                                 "(no restoring in this coordinate)");
+    }
+    const core::VecX dq_bar_last = dq_bar_;  // at q, from the last K (empty at the start)
+    dq_ = solver_.solve(e.assembly.residual);
+    dq_norm_ = norm(dq_);
+    // Deuflhard's prediction mu_k from how far the last K's correction at q was from this one
+    if (dq_bar_last.size() > 0) {
+      const double gap = norm(dq_bar_last - dq_);
+      lambda_ = gap > 0 ? std::min(1.0, last_norm_ * norm(dq_bar_last) / (gap * dq_norm_) * lambda_)
+                        : 1.0;
+    }
+    lambda_ = std::max(lambda_, kSmallestStep);
+    // A correction below kNegligibleStep of every coordinate's size is at the round-off of the
+    // residual: its simplified correction is noise of the same size, which no test of
+    // monotonicity can judge. It is taken whole.
+    negligible_ =
+        (dq_.cwiseAbs().array() / sys_.magnitudes().array()).maxCoeff() <= kNegligibleStep;
+    if (negligible_) lambda_ = 1.0;
+    while (!monotone(q, lambda_)) {
+      lambda_ = std::max(std::min(mu_, 0.5 * lambda_), 0.1 * lambda_);
+      if (lambda_ < kSmallestStep) {
+        std::ostringstream d;
+        d << "static equilibrium: no step along the Newton direction brings the system closer "
+             "(scaled residual "
+          << e.residual << " after " << it << " iterations)";
+        throw core::NumericalError(0.0, sys_.dof_name(e.worst), d.str());
+      }
+    }
+    // A step accepted well short of what the trial's own estimate allows (the prediction was
+    // pessimistic, after a line lifted off a node) is tried longer once (Deuflhard's
+    // increase), keeping the shorter one should the longer fail.
+    if (lambda_ < 1.0 && mu_ >= 4.0 * lambda_) {
+      kept_q_ = trial_;
+      kept_bar_ = dq_bar_;
+      std::swap(kept_eval_, trial_eval_);
+      const double shorter = lambda_;
+      lambda_ = std::min(1.0, mu_);
+      if (!monotone(q, lambda_)) {
+        lambda_ = shorter;
+        trial_.swap(kept_q_);
+        dq_bar_.swap(kept_bar_);
+        std::swap(kept_eval_, trial_eval_);
+      }
+    }
+    q.swap(trial_);
+    std::swap(e, trial_eval_);
+    last_norm_ = dq_norm_;
+    return lambda_;
+  }
+
+ private:
+  double norm(const core::VecX& x) const { return x.cwiseQuotient(sys_.magnitudes()).norm(); }
+
+  // The trial point q - lam dq (into trial_, trial_eval_) and its simplified correction (into
+  // dq_bar_); whether it passes the test, and in mu_ the step the trial's estimate of the
+  // nonlinearity allows (Deuflhard's lambda').
+  bool monotone(const core::VecX& q, double lam) {
+    trial_ = q - lam * dq_;
+    evaluate(sys_, trial_, held_, trial_eval_);
+    if (!std::isfinite(trial_eval_.residual)) {
+      mu_ = 0.1 * lam;
+      return false;
+    }
+    dq_bar_ = solver_.solve(trial_eval_.assembly.residual);
+    const double theta = norm(dq_bar_) / dq_norm_;
+    const double gap = norm(dq_bar_ - (1.0 - lam) * dq_);
+    mu_ = gap > 0 ? 0.5 * dq_norm_ * lam * lam / gap : 1.0;
+    return negligible_ || theta < 1.0 - 0.25 * lam;
+  }
+
+  const system::System& sys_;
+  const std::vector<bool>& held_;
+  solve::LinearSolver solver_;
+  Evaluation trial_eval_, kept_eval_;
+  core::VecX dq_, dq_bar_, trial_, kept_q_, kept_bar_;
+  double dq_norm_ = 0.0, last_norm_ = 0.0, lambda_ = 1.0, mu_ = 0.0;
+  bool negligible_ = false;
+};
+
+}  // namespace
+
+StaticResult solve_statics(const system::System& sys, const core::VecX& q_start,
+                           StaticOptions options) {
+  StaticResult out;
+  core::VecX q = q_start;
+  std::vector<bool> held = sys.fixed();
+  Evaluation e{sys.make_assembly()};
+  evaluate(sys, q, held, e);
+  hold_neutral(sys, e.assembly, options.tolerance, held, out.neutral);
   evaluate(sys, q, held, e);
 
-  solve::LinearSolver solver(options.solver);
-  const core::VecX& size = sys.magnitudes();
-  auto norm = [&](const core::VecX& x) { return x.cwiseQuotient(size).norm(); };
-  core::VecX dq, dq_bar, trial;
-  Evaluation t{sys.make_assembly()};
-  // Deuflhard's error-oriented damping (NLEQ-ERR; Deuflhard 2004, Newton Methods for
-  // Nonlinear Problems, section 3.3): a step lambda is accepted when the simplified Newton
-  // correction at the trial point, dq_bar = K(q)^-1 R(q - lambda dq), is smaller than the
-  // correction dq itself (natural monotonicity). Measured in the coordinates, not in the
-  // residual: a line's end spring (1e3 EA / L_e) turns the second-order path of a body point
-  // over a Newton step into a residual of 1e5 N and more, which defeats any merit function of
-  // the residual (full steps are cut to a tenth iteration after iteration), while it maps
-  // back through K^-1 to the millimetres the node is off its point.
-  double lambda = 1.0;
-  double last_norm = 0.0;  // |dq| of the last iteration
+  DampedNewton newton(sys, held, options.solver);
   for (int it = 0; it < options.max_iterations; ++it) {
     out.history.push_back(e.residual);
     if (e.residual <= options.tolerance || at_round_off(e.assembly, q, held, options.tolerance)) {
@@ -141,53 +236,10 @@ StaticResult solve_statics(const system::System& sys, const core::VecX& q_start,
       out.scaled_residual = e.residual;
       return out;
     }
-    if (auto bad = solver.factor(e.assembly.K, held)) {
-      throw core::NumericalError(0.0, sys.dof_name(*bad),
-                                 "static equilibrium: the stiffness matrix is singular here "
-                                 "(no restoring in this coordinate)");
+    out.steps.push_back(newton.step(it, q, e));
+    if (!std::isfinite(e.residual)) {
+      throw core::NumericalError(0.0, sys.dof_name(e.worst), "static equilibrium: not finite");
     }
-    // the last trial's simplified correction (old K) against the new one predicts the step
-    // the nonlinearity allows (Deuflhard's mu_k)
-    const bool have_bar = it > 0;
-    const core::VecX dq_bar_last = have_bar ? dq_bar : core::VecX();
-    dq = solver.solve(e.assembly.residual);
-    const double dq_norm = norm(dq);
-    if (have_bar) {
-      const double gap = norm(dq_bar_last - dq);
-      const double mu = gap > 0 ? last_norm * norm(dq_bar_last) / (gap * dq_norm) * lambda : 1.0;
-      lambda = std::min(1.0, mu);
-    }
-    lambda = std::max(lambda, kSmallestStep);
-    // A correction below kNegligibleStep of every coordinate's size is at the level of the
-    // round-off of the residual: its simplified correction is noise of the same size, and
-    // no test of monotonicity can judge it. It is taken whole.
-    const bool negligible = (dq.cwiseAbs().array() / size.array()).maxCoeff() <= kNegligibleStep;
-    if (negligible) lambda = 1.0;
-    for (;;) {
-      trial = q - lambda * dq;
-      evaluate(sys, trial, held, t);
-      double theta = std::numeric_limits<double>::infinity(), mu = 0.0;
-      if (std::isfinite(t.residual)) {
-        dq_bar = solver.solve(t.assembly.residual);
-        theta = norm(dq_bar) / dq_norm;
-        const double gap = norm(dq_bar - (1.0 - lambda) * dq);
-        mu = gap > 0 ? 0.5 * dq_norm * lambda * lambda / gap : lambda;
-      }
-      if (negligible || theta < 1.0 - 0.25 * lambda) break;  // restricted monotonicity
-      const double next = std::isfinite(theta) ? std::min(mu, 0.5 * lambda) : 0.1 * lambda;
-      lambda = std::max(next, 0.1 * lambda);
-      if (lambda < kSmallestStep) {
-        std::ostringstream d;
-        d << "static equilibrium: no step along the Newton direction brings the system closer "
-             "(scaled residual "
-          << e.residual << " after " << it << " iterations)";
-        throw core::NumericalError(0.0, sys.dof_name(e.worst), d.str());
-      }
-    }
-    q = trial;
-    std::swap(e, t);
-    out.steps.push_back(lambda);
-    last_norm = dq_norm;
   }
   std::ostringstream d;
   d << "static equilibrium: Newton did not converge in " << options.max_iterations

@@ -60,8 +60,23 @@ LineComponent::LineComponent(std::string name, std::vector<LineSegmentSpec> segm
   p.end_b_m = start_b_m;
   p.seabed = seabed_;
   // catenary_start validates the segments (throws for an empty line)
-  const core::VecX u0 = catenary_start(p, 1.0, &t_ref_);
+  core::VecX u0 = catenary_start(p, 1.0, &t_ref_);
   n_ = static_cast<int>(u0.size());
+  // The catenary lays its grounded nodes on the floor plane, where the elastic foundation
+  // starts to act: there its tangent is one-sided (the nodes' vertical stiffness is the
+  // foundation's going down, nothing going up), and the first Newton step, which sees
+  // nothing, sinks them by hundreds of metres. They start where the foundation carries
+  // their weight instead, w / (k d) below the plane (2.6 mm for the OC3 chain).
+  if (seabed_.enabled && seabed_.stiffness_pa_per_m > 0) {
+    for (int node = 0; node <= elements(); ++node) {
+      const int e = std::min(node, elements() - 1);
+      const RodProperties& rod = segments_[static_cast<std::size_t>(segment_[e])].rod;
+      double& z = u0(8 * node + 4);
+      const bool on_plane = std::abs(z + seabed_.depth_m) <= 1e-9 * seabed_.depth_m;
+      if (!on_plane || !(rod.wet_weight_n_m > 0) || !(rod.diameter_m > 0)) continue;
+      z -= rod.wet_weight_n_m / (seabed_.stiffness_pa_per_m * rod.diameter_m);
+    }
+  }
   mean_element_ = total_length_ / elements();
   double weight = 0;
   for (const auto& s : segments_) weight += std::abs(s.rod.wet_weight_n_m) * s.length_m;
@@ -84,9 +99,24 @@ LineComponent::LineComponent(std::string name, std::vector<LineSegmentSpec> segm
   x0_ = u0;
   for (int k = 0; k < n_; ++k)
     if (is_lambda(k)) x0_(k) /= t_ref_;
+  // The end springs carry the catenary's end forces from the start: each end node sits
+  // -R_e / k off its point (R_e the end element's residual on it, the pull of the line), as at
+  // equilibrium. With the node on its point the spring would carry nothing, and a body at
+  // that end would see neither its line's pull nor its geometric stiffness in the first
+  // Newton matrix (a body held by one line about the fairlead would be singular in yaw).
+  auto end_pull = [&](int e, int first_row) {
+    ElementState st;
+    st.u = u0.segment<kElementDofs>(8 * e);
+    const auto seg = static_cast<std::size_t>(segment_[static_cast<std::size_t>(e)]);
+    const ElementVector r =
+        rod_element_residual(shapes_[seg], segments_[seg].rod, seabed_, st, nullptr, false);
+    return core::Vec3(r(first_row), r(first_row + 2), r(first_row + 4));
+  };
+  const core::Vec3 offset_a = -end_pull(0, 0) / k_a_;
+  const core::Vec3 offset_b = -end_pull(elements() - 1, 8) / k_b_;
   for (int i = 0; i < 3; ++i) {
-    x0_(2 * i) -= ref_a_(i);
-    x0_(8 * elements() + 2 * i) -= ref_b_(i);
+    x0_(2 * i) = (x0_(2 * i) - ref_a_(i)) + offset_a(i);
+    x0_(8 * elements() + 2 * i) = (x0_(8 * elements() + 2 * i) - ref_b_(i)) + offset_b(i);
   }
 }
 
