@@ -72,3 +72,35 @@ TEST(Tangent, MatchesFiniteDifferencesOfTheResidual) {
 }
 
 }  // namespace
+
+// An applied moment fixed in global axes on a body at large angles: its generalised force
+// (R E_b)^T m turns with the angles, and K carries that (statics and dynamics alike).
+TEST(Tangent, AppliedMomentTurnsWithTheAngles) {
+  const char* text = R"(floatsweep: 1
+name: moment
+environment: {water_depth: 100}
+bodies:
+  - name: a
+    mass: 2.0e6
+    cog: [1.5, -0.5, -2.0]
+    radii_of_gyration: [8, 20, 21]
+    position: [1, 2, -0.5, 25, -30, 40]
+    stiffness: [1.0e5, 1.0e5, 2.0e6, 3.0e8, 4.0e8, 1.0e7]
+    loads:
+      - {constant: [1.0e5, -2.0e5, 3.0e4, 4.0e7, -3.0e7, 5.0e7]}
+      - {harmonic: {amplitude: [0, 0, 0, 1.0e7, 2.0e7, -1.0e7], period: 10.0, phase: 0.3}}
+analysis: {type: dynamic, duration: 10, time_step: 0.1}
+)";
+  const auto sys = fs::engine::system::build_system(fs::testing::case_from_yaml(text));
+  const VecX q = sys.initial_q(), zero = VecX::Zero(sys.size());
+  for (const bool statics : {true, false}) {
+    fs::engine::system::Assembly out = sys.make_assembly();
+    out.reset(true);
+    sys.assemble({q, zero, zero, statics ? 0.0 : 3.0, statics ? 0.0 : 1.0, statics}, out);
+    const MatX k = out.K.to_dense();
+    const MatX fd =
+        fs::testing::central_difference(sys, q, zero, zero, fs::testing::Wrt::q, statics);
+    // the moment's part of K is 1e-1 of the whole here: leaving it out fails by far
+    EXPECT_LT((fd - k).norm() / k.norm(), 1e-7) << (statics ? "statics" : "dynamics");
+  }
+}
