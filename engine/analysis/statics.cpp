@@ -31,7 +31,7 @@ struct Evaluation {
   int worst = 0;
 };
 
-void evaluate(const system::System& sys, const core::VecX& q, const std::vector<bool>& held,
+void evaluate(const build::System& sys, const core::VecX& q, const std::vector<bool>& held,
               Evaluation& e) {
   const core::VecX zero = core::VecX::Zero(sys.size());
   e.assembly.reset(true);
@@ -83,7 +83,7 @@ bool at_round_off(const system::Assembly& a, const core::VecX& q, const std::vec
 // Coordinates that nothing restores at the start (no term at all in their row or column of K;
 // a line coordinate always has its element's terms) and no load acts on: held, and named in
 // `neutral`. A load on one is an error: the body drifts away.
-void hold_neutral(const system::System& sys, const system::Assembly& a, double tolerance,
+void hold_neutral(const build::System& sys, const system::Assembly& a, double tolerance,
                   std::vector<bool>& held, std::vector<std::string>& neutral) {
   const solve::ArrowMatrix& k = a.K;
   double kmax = k.body.size() > 0 ? k.body.cwiseAbs().maxCoeff() : 0.0;
@@ -124,7 +124,7 @@ void hold_neutral(const system::System& sys, const system::Assembly& a, double t
 // K^-1 to the millimetres the node is off its point.
 class DampedNewton {
  public:
-  DampedNewton(const system::System& sys, const std::vector<bool>& held, solve::SolverKind kind)
+  DampedNewton(const build::System& sys, const std::vector<bool>& held, solve::SolverKind kind)
       : sys_(sys),
         held_(held),
         solver_(kind),
@@ -206,7 +206,7 @@ class DampedNewton {
     return negligible_ || theta < 1.0 - 0.25 * lam;
   }
 
-  const system::System& sys_;
+  const build::System& sys_;
   const std::vector<bool>& held_;
   solve::LinearSolver solver_;
   Evaluation trial_eval_, kept_eval_;
@@ -217,11 +217,12 @@ class DampedNewton {
 
 }  // namespace
 
-StaticResult solve_statics(const system::System& sys, const core::VecX& q_start,
+StaticResult solve_statics(const build::System& sys, const core::VecX& q_start,
                            StaticOptions options) {
   StaticResult out;
   core::VecX q = q_start;
   std::vector<bool> held = sys.fixed();
+  for (const int i : options.hold) held.at(static_cast<std::size_t>(i)) = true;
   Evaluation e{sys.make_assembly()};
   evaluate(sys, q, held, e);
   hold_neutral(sys, e.assembly, options.tolerance, held, out.neutral);

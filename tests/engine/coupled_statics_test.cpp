@@ -19,10 +19,10 @@
 #include <vector>
 
 #include "engine/analysis/statics.hpp"
+#include "engine/build/build_system.hpp"
 #include "engine/lines/catenary.hpp"
 #include "engine/lines/line_statics.hpp"
-#include "engine/system/system.hpp"
-#include "scheduler/load_hydro.hpp"
+#include "io/hydro_library.hpp"
 #include "tests/engine/case_text.hpp"
 
 namespace fs = floatsweep;
@@ -40,13 +40,13 @@ const char* kChain =
     "     ea: 384.243e6}\n";
 
 struct Solved {
-  fs::engine::system::System sys;
+  fs::engine::build::System sys;
   fs::engine::analysis::StaticResult res;
 };
 
 Solved solve(const std::string& yaml, const std::string& dir = ".") {
   const auto c = fs::io::parse_case(yaml, "<test>", dir);
-  Solved s{fs::engine::system::build_system(c, fs::scheduler::load_hydro(c)), {}};
+  Solved s{fs::engine::build::build_system(c, fs::io::load_hydro(c)), {}};
   s.res = fs::engine::analysis::solve_statics(s.sys, s.sys.initial_q());
   return s;
 }
