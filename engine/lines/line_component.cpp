@@ -65,9 +65,10 @@ LineComponent::LineComponent(std::string name, std::vector<LineSegmentSpec> segm
   // starts to act: there its tangent is one-sided (the nodes' vertical stiffness is the
   // foundation's going down, nothing going up), and the first Newton step, which sees
   // nothing, sinks them by hundreds of metres. They start where the foundation carries
-  // their weight instead, w / (k d) below the plane (2.6 mm for the OC3 chain).
+  // their weight instead, w / (k d) below the plane (2.6 mm for the OC3 chain). The end nodes
+  // stay on their points, where their springs hold them.
   if (seabed_.enabled && seabed_.stiffness_pa_per_m > 0) {
-    for (int node = 0; node <= elements(); ++node) {
+    for (int node = 1; node < elements(); ++node) {
       const int e = std::min(node, elements() - 1);
       const RodProperties& rod = segments_[static_cast<std::size_t>(segment_[e])].rod;
       double& z = u0(8 * node + 4);
