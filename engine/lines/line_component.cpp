@@ -58,10 +58,25 @@ LineComponent::LineComponent(std::string name, std::vector<LineSegmentSpec> segm
   p.end_b_m = start_b_m;
   p.seabed = seabed_;
   // catenary_start validates the segments (throws for an empty line)
-  const core::VecX u0 = catenary_start(p, 1.0, &t_ref_);
+  core::VecX u0 = catenary_start(p, 1.0, &t_ref_);
   n_ = static_cast<int>(u0.size());
   if (n_ != Layout::line_unknowns(elements()))
     throw std::logic_error("line " + name_ + ": the start is not in the element's layout");
+  // The catenary lays its grounded nodes on the floor plane, where the elastic foundation
+  // starts to act: there its tangent is one-sided (the nodes' vertical stiffness is the
+  // foundation's going down, nothing going up), and the first Newton step, which sees
+  // nothing, sinks them by hundreds of metres. They start where the foundation carries
+  // their weight instead, w / (k d) below the plane (2.6 mm for the OC3 chain). The end nodes
+  // stay on their points, where their springs hold them.
+  if (seabed_.enabled && seabed_.stiffness_pa_per_m > 0) {
+    for (int node = 1; node < elements(); ++node) {
+      const RodProperties& rod = segments_[static_cast<std::size_t>(segment_[node])].rod;
+      double& z = u0(Layout::position(node, 2));
+      const bool on_plane = std::abs(z + seabed_.depth_m) <= 1e-9 * seabed_.depth_m;
+      if (!on_plane || !(rod.wet_weight_n_m > 0) || !(rod.diameter_m > 0)) continue;
+      z -= rod.wet_weight_n_m / (seabed_.stiffness_pa_per_m * rod.diameter_m);
+    }
+  }
   mean_element_ = total_length_ / elements();
   double weight = 0;
   for (const auto& s : segments_) weight += std::abs(s.rod.wet_weight_n_m) * s.length_m;
@@ -70,6 +85,11 @@ LineComponent::LineComponent(std::string name, std::vector<LineSegmentSpec> segm
   k_b_ = kEndStiffnessFactor * segments_.back().rod.ea_n / length_.back();
   ref_a_ = start_a_m;
   ref_b_ = start_b_m;
+  auto rest_rotation = [](const LineEndTarget& e) {
+    return bodies::rotation_matrix(bodies::EulerAngles{e.body_q0(3), e.body_q0(4), e.body_q0(5)});
+  };
+  rest_rotation_a_ = rest_rotation(end_a_);
+  rest_rotation_b_ = rest_rotation(end_b_);
   for (int k = 0; k < kElementDofs; ++k)
     element_factor_(k) = Layout::is_multiplier(k) ? t_ref_ : 1.0;
   yardstick_.resize(n_);
@@ -80,9 +100,27 @@ LineComponent::LineComponent(std::string name, std::vector<LineSegmentSpec> segm
   x0_ = u0;
   for (int k = 0; k < n_; ++k)
     if (Layout::is_multiplier(k)) x0_(k) /= t_ref_;
+  // The end springs carry the catenary's end forces from the start: each end node sits
+  // -R_e / k off its point (R_e the end element's residual on it, the pull of the line), as at
+  // equilibrium. With the node on its point the spring would carry nothing, and a body at
+  // that end would see neither its line's pull nor its geometric stiffness in the first
+  // Newton matrix (a body held by one line about the fairlead would be singular in yaw).
+  auto end_pull = [&](int e, int node) {
+    ElementState st;
+    st.u = u0.segment<kElementDofs>(Layout::element_first(e));
+    const auto seg = static_cast<std::size_t>(segment_[static_cast<std::size_t>(e)]);
+    const ElementVector r =
+        rod_element_residual(shapes_[seg], segments_[seg].rod, seabed_, st, nullptr, false);
+    const int first = Layout::element_first(e);
+    return core::Vec3(r(Layout::position(node, 0) - first), r(Layout::position(node, 1) - first),
+                      r(Layout::position(node, 2) - first));
+  };
+  const core::Vec3 offset_a = -end_pull(0, 0) / k_a_;
+  const core::Vec3 offset_b = -end_pull(elements() - 1, elements()) / k_b_;
   for (int i = 0; i < 3; ++i) {
-    x0_(Layout::position(0, i)) -= ref_a_(i);
-    x0_(Layout::position(elements(), i)) -= ref_b_(i);
+    const int a = Layout::position(0, i), b = Layout::position(elements(), i);
+    x0_(a) = (x0_(a) - ref_a_(i)) + offset_a(i);
+    x0_(b) = (x0_(b) - ref_b_(i)) + offset_b(i);
   }
 }
 
@@ -130,10 +168,12 @@ LineComponent::Target LineComponent::target(const LineEndTarget& e, const core::
       break;
     case model::LineEndKind::body: {
       const bodies::Pose pose = bodies::make_pose(q.segment<6>(*e.body_offset));
-      // the body's displacement first, so that a body at rest gives exactly zero
-      t.r = (q.segment<3>(*e.body_offset) - e.body_q0.head<3>()) +
-            (bodies::point_position(pose, e.point_m) - q.segment<3>(*e.body_offset)) -
-            (r_ref - e.body_q0.head<3>());
+      // (x - x0) + (R - R0) p: r_ref is x0 + R0 p (to its rounding), and each difference is
+      // formed before it meets the other terms, so that a body at rest gives exactly zero
+      // and a small motion carries the round-off of the motion, not of |x| or |p| (times
+      // the end stiffness, 1e3 EA / L_e, that round-off is the residual's floor)
+      const core::Mat3& r0 = &e == &end_a_ ? rest_rotation_a_ : rest_rotation_b_;
+      t.r = (q.segment<3>(*e.body_offset) - e.body_q0.head<3>()) + (pose.rot.R - r0) * e.point_m;
       t.g = bodies::point_jacobian(pose, e.point_m);
       t.on_body = true;
       break;
@@ -153,7 +193,16 @@ void LineComponent::assemble_end(const LineEndTarget& e, const core::Vec3& r_ref
     out.residual(offset_ + local(i)) += f(i);
     out.scale(offset_ + local(i)) += std::abs(f(i));
   }
-  if (t.on_body) out.add_residual(*e.body_offset, -t.g.transpose() * f);
+  if (t.on_body) {
+    // The body's rows measure the line's pull as the body point's force at its arm
+    // (bodies::point_force_yardstick), and by the line's reference tension as well, as the
+    // line's own rows are: the end spring carries nothing at the catenary start, where its
+    // node sits on the point, and a body row that only the line acts on needs a yardstick.
+    out.residual.segment<6>(*e.body_offset) -= t.g.transpose() * f;
+    out.scale.segment<6>(*e.body_offset) +=
+        bodies::point_force_yardstick(e.point_m, f) +
+        bodies::point_force_yardstick(e.point_m, core::Vec3(t_ref_, 0.0, 0.0));
+  }
   const auto k_blk = static_cast<std::size_t>(block_index(out));
   if (out.block_tangent(k_blk)) {
     solve::ArrowBlock& blk = out.K.blocks[k_blk];
@@ -300,7 +349,7 @@ void LineComponent::assemble_end_rotation(const LineEndTarget& e, int node, cons
   std::optional<bodies::Pose> pose;
   if (e.kind == model::LineEndKind::body) {
     pose = bodies::make_pose(s.q.segment<6>(*e.body_offset));
-    d = bodies::point_position(*pose, e.direction) - pose->q.head<3>();
+    d = pose->rot.R * e.direction;
     jd = bodies::point_jacobian(*pose, e.direction);
     jd.leftCols<3>().setZero();  // a direction does not move with the body's translation
   }
@@ -311,7 +360,11 @@ void LineComponent::assemble_end_rotation(const LineEndTarget& e, int node, cons
     out.residual(offset_ + local(i)) += g(i);
     out.scale(offset_ + local(i)) += std::abs(g(i));
   }
-  if (pose) out.add_residual(*e.body_offset, -jd.transpose() * f);
+  if (pose) {
+    // each angle's term of -J_d^T f is at most |f| (|d| = 1)
+    out.residual.segment<6>(*e.body_offset) -= jd.transpose() * f;
+    out.scale.segment<6>(*e.body_offset) += bodies::moment_yardstick(f);
+  }
   const auto k_blk = static_cast<std::size_t>(block_index(out));
   if (out.block_tangent(k_blk)) {
     const core::Mat3 k_tt = (kr / (len * len)) * (tau.dot(d) * p + tau * (p * d).transpose() +
@@ -506,8 +559,7 @@ std::optional<double> LineComponent::end_moment(const LineEndTarget& e, int node
 
   core::Vec3 d = e.direction;
   if (e.kind == model::LineEndKind::body) {
-    const bodies::Pose pose = bodies::make_pose(q.segment<6>(*e.body_offset));
-    d = bodies::point_position(pose, e.direction) - pose.q.head<3>();  // R d_b, as assembled
+    d = bodies::make_pose(q.segment<6>(*e.body_offset)).rot.R * e.direction;  // as assembled
   }
   return kr * r1.normalized().cross(d).norm();
 }
