@@ -10,7 +10,12 @@ floatsweep: 1
 #   tower 249,718 kg at +43.4 m, nacelle 240,000 kg at +89.35 m, rotor 110,000 kg at +90 m).
 #   Roll and pitch inertia about that cog are approximate (the platform's 4.22923e9 kg m^2
 #   moved to it, the tower as a uniform 77.6 m rod, the rotor-nacelle as points); yaw is the
-#   platform's. Statics do not use them.
+#   platform's alone (without the turbine's, which the report's yaw frequency of 0.1210 Hz
+#   includes: this model's yaw decay gives 0.130 Hz). Statics do not use them; the surge,
+#   heave and pitch decays come within 1.5 % of the report (tests/engine/coupled_oc3_test.cpp).
+# Run an offset test or a decay by replacing the analysis, e.g.
+#   analysis: {type: offset, body: spar, dof: surge, offsets: [0, 5, 10, 20]}
+#   analysis: {type: decay, body: spar, dof: surge, offset: 10, duration: 1000, time_step: 0.1}
 # - Hydrostatics from the .hst (C33 = 332,941 N/m; C44 = C55 = -4.999e9 N m/rad, buoyancy
 #   only: the weight's -m g z_G comes from the cog); the delta lines' yaw spring
 #   9.834e7 N m/rad and the definition's extra linear damping.

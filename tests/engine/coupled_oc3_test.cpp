@@ -1,4 +1,5 @@
-// The OC3 spar on its three FE chains, every DOF free, through the offset test (issue 12):
+// The OC3 spar on its three FE chains, every DOF free, through the offset test and decays
+// (issue 12). Offset test:
 // the mooring stiffness of the report (Jonkman 2010, NREL/TP-500-47535: K11 = 41,180 N/m,
 // K33 = 11,940 N/m, linearised with the platform's other motions suppressed) from small
 // offsets with the body's other DOFs held; in heave the water plane's rho g A_wp (the spar's
@@ -85,6 +86,37 @@ TEST(CoupledOffset, Oc3HeaveStiffnessMatchesTheReportPlusTheWaterPlane) {
   const double water_plane = 1025.0 * 9.80665 * std::numbers::pi * 6.5 * 6.5 / 4;
   std::printf("OC3 K33 %.1f N/m (report 11,940 + rho g A_wp %.1f)\n", k33, water_plane);
   EXPECT_NEAR(k33, 11940.0 + water_plane, 0.01 * (11940.0 + water_plane));
+}
+
+// The decays with lines and radiation memory: the offset DOF held while the rest finds its
+// equilibrium, then released; the report's natural frequencies (surge 0.0080, heave 0.0324,
+// pitch 0.0343 Hz). Yaw is left out: the example's yaw inertia is the platform's alone, without
+// the turbine's, which the report's 0.1210 Hz includes.
+double decay_frequency_hz(const std::string& dof, double offset, double duration_s) {
+  const auto c =
+      oc3_case("{type: decay, body: spar, dof: " + dof + ", offset: " + std::to_string(offset) +
+               ", duration: " + std::to_string(duration_s) + ", time_step: 0.1}");
+  const auto out = fs::engine::analysis::run_case(c, fs::io::load_hydro(c), "oc3");
+  EXPECT_EQ(out.results.status, fs::core::CaseStatus::done) << out.results.error;
+  for (const auto& t : out.results.tables)
+    for (const auto& s : t.scalars)
+      if (t.path == "decay" && s.name == "mean_period") return 1.0 / s.values.front();
+  ADD_FAILURE() << "no decay table";
+  return 0.0;
+}
+
+TEST(CoupledDecay, Oc3PeriodsMatchTheReport) {
+  if (!have_data()) GTEST_SKIP() << "shared data not found at " << kData;
+  struct Case {
+    const char* dof;
+    double offset, duration_s, report_hz;
+  };
+  for (const Case& k : {Case{"surge", 10.0, 1000.0, 0.0080}, Case{"heave", 2.0, 200.0, 0.0324},
+                        Case{"pitch", 1.0, 300.0, 0.0343}}) {
+    const double f = decay_frequency_hz(k.dof, k.offset, k.duration_s);
+    std::printf("OC3 %s decay %.5f Hz (report %.4f)\n", k.dof, f, k.report_hz);
+    EXPECT_NEAR(f, k.report_hz, 0.03 * k.report_hz) << k.dof;
+  }
 }
 
 }  // namespace
