@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "engine/lines/line_component.hpp"
 #include "engine/time/generalized_alpha.hpp"
 
 namespace floatsweep::engine::analysis {
@@ -36,6 +37,14 @@ TimeDomainResult run_time_domain(system::System& sys, const model::Analysis& ana
   }
   time::GeneralizedAlpha stepper(sys, opts);
 
+  // the lines' water kinematics (begin_step and start): their clocks, from here on
+  auto kinematics_clock = [&sys] {
+    double seconds = 0.0;
+    for (const auto* line : sys.lines()) seconds += line->kinematics_seconds();
+    return seconds;
+  };
+  const double kinematics_before = kinematics_clock();
+
   time::Kinematics s;
   s.q = q_start;
   s.v = core::VecX::Zero(sys.size());
@@ -59,6 +68,7 @@ TimeDomainResult run_time_domain(system::System& sys, const model::Analysis& ana
   out.line_factorisations = stepper.total_block_factorisations();
   out.assembly_s = stepper.assembly_seconds();
   out.solve_s = stepper.solve_seconds();
+  out.kinematics_s = kinematics_clock() - kinematics_before;
   if (progress) progress(s.t_s, analysis.duration_s);
   return out;
 }

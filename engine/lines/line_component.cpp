@@ -1,6 +1,7 @@
 #include "engine/lines/line_component.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -347,6 +348,8 @@ void LineComponent::set_water(environment::CurrentProfile current,
   current_ = std::move(current);
   waves_ = std::move(waves);
   ramp_s_ = ramp_s;
+  wave_points_.reset();
+  if (waves_ && !waves_->calm()) wave_points_.emplace(*waves_);
 }
 
 void LineComponent::store_gauss_positions(const core::VecX& q) {
@@ -357,8 +360,17 @@ void LineComponent::store_gauss_positions(const core::VecX& q) {
   const core::VecX u = internal(q);
   gauss_at_.resize(static_cast<std::size_t>(elements()));
   for (int e = 0; e < elements(); ++e) {
-    gauss_at_[static_cast<std::size_t>(e)] =
-        gauss_positions(length_[static_cast<std::size_t>(e)], u.segment<kElementDofs>(8 * e));
+    // gauss_positions() with the segment's Hermite values at the Gauss points (ElementShapes):
+    // each coordinate from its four unknowns only
+    const ElementShapes& sh = shapes_[static_cast<std::size_t>(segment_[e])];
+    auto& at = gauss_at_[static_cast<std::size_t>(e)];
+    for (int g = 0; g < kGaussPoints; ++g) {
+      for (int i = 0; i < 3; ++i) {
+        double r = 0.0;
+        for (int l = 0; l < 4; ++l) r += sh.a[g][l] * u(8 * e + position_index(i, l));
+        at[g](i) = r;
+      }
+    }
   }
 }
 
@@ -445,28 +457,41 @@ void LineComponent::begin_step(double t_n_s, double h_s, double alpha_f) {
 
 void LineComponent::update_water(double t) {
   if (!has_water() || gauss_at_.size() != static_cast<std::size_t>(elements())) return;
+  const auto clock_start = std::chrono::steady_clock::now();
   const double ramp = loads::ramp_factor(t, ramp_s_);
-  const bool waves = waves_ && !waves_->calm() && ramp > 0.0;
-  // the fluid's velocity and acceleration at p: the current, and the ramped waves
-  auto fluid_at = [&](const Vec3& p, Vec3& vel, Vec3& acc) {
+  const bool waves = wave_points_ && ramp > 0.0;
+  // the Gauss points element by element, then the node loads' nodes
+  const std::size_t gauss = gauss_at_.size() * kGaussPoints;
+  if (waves) {
+    water_points_.clear();
+    for (const auto& at : gauss_at_)
+      water_points_.insert(water_points_.end(), at.begin(), at.end());
+    water_points_.insert(water_points_.end(), node_load_at_.begin(), node_load_at_.end());
+    water_kinematics_.resize(water_points_.size());
+    wave_points_->evaluate(water_points_, t, water_kinematics_);
+  }
+  // the fluid's velocity and acceleration at point i (at p): the current, and the ramped waves
+  auto fluid_at = [&](std::size_t i, const Vec3& p, Vec3& vel, Vec3& acc) {
     vel = current_.empty() ? Vec3::Zero() : current_.velocity(p.z());
     acc = Vec3::Zero();
     if (waves) {
-      const auto k = waves_->kinematics(p.x(), p.y(), p.z(), t);
-      vel += ramp * k.velocity;
-      acc = ramp * k.acceleration;
+      vel += ramp * water_kinematics_[i].velocity;
+      acc = ramp * water_kinematics_[i].acceleration;
     }
   };
   fluid_.resize(static_cast<std::size_t>(elements()));
   for (std::size_t e = 0; e < fluid_.size(); ++e) {
     for (int g = 0; g < kGaussPoints; ++g) {
-      fluid_at(gauss_at_[e][g], fluid_[e].velocity[g], fluid_[e].acceleration[g]);
+      fluid_at(e * kGaussPoints + static_cast<std::size_t>(g), gauss_at_[e][g],
+               fluid_[e].velocity[g], fluid_[e].acceleration[g]);
     }
   }
   node_fluid_.resize(node_load_at_.size());
   for (std::size_t k = 0; k < node_fluid_.size(); ++k) {
-    fluid_at(node_load_at_[k], node_fluid_[k].first, node_fluid_[k].second);
+    fluid_at(gauss + k, node_load_at_[k], node_fluid_[k].first, node_fluid_[k].second);
   }
+  kinematics_s_ +=
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - clock_start).count();
 }
 
 double LineComponent::lambda_at(const core::VecX& q, int k) const {
