@@ -6,11 +6,20 @@
 #include <numbers>
 #include <stdexcept>
 
-#include "engine/core/clones.hpp"
-
 namespace floatsweep::engine::environment {
 
 namespace {
+
+// The two kernels are compiled for AVX-512 as well as FLOATSWEEP_VECTOR_CLONES' AVX2 and
+// baseline: their loops run over the kLanes = 8 points of a batch, one register of AVX-512.
+// Each lane does the same operations in every version, so the AVX-512 and AVX2 versions give
+// the same bits (both with FMA), the baseline the same to round-off.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+#define FLOATSWEEP_LANE_CLONES \
+  __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
+#else
+#define FLOATSWEEP_LANE_CLONES
+#endif
 
 constexpr int kLanes = WavePoints::kLanes;
 constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -22,6 +31,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // |x| <= 2^-3: e^x to x^10 (x^11/11! e^x < 4e-18), cos to x^10 (x^12/12!), sin to x^9
 // (x^11/11! < 3e-18). A larger step is computed afresh. Tier 0: no step.
 constexpr double kLargeStep = 1.0 / 8.0;
+
 int tier(double x_max) {
   if (x_max == 0.0) return 0;
   if (x_max <= 1.0 / 256.0) return 1;
@@ -66,13 +76,13 @@ template <int Tier>
   minus = even - odd;
 }
 
-// e^{-2kh} / e^{kz'} against 1 (the bottom's image term of the depth factors) is below 2^-60
-// for 2 k (z' + h) > 60 ln 2: it is left out there, which changes nothing in double.
+// The sea floor's image term against the direct one, Q / E = e^{-2k(z' + h)}, is below 2^-60
+// for 2 k (z' + h) > 60 ln 2: Q is left out there, which changes nothing in double.
 constexpr double kBottomNegligible = 30.0 * std::numbers::ln2;
-// Components with k h above this have e^{-2kh} < 1e-304: the bottom term is left out for
-// them too (the whole component is then below e^{-kh} of its amplitude at the sea floor).
+// Components with k h above this have e^{-2kh} < 1e-304: Q is left out for them too (the
+// whole component is then below 2 e^{-kh} of its amplitude at the sea floor).
 constexpr double kBottomKh = 350.0;
-// E = e^{k z'} is kept only where k |z'| <= 600, far from the subnormal range (e^-708).
+// E is kept only where k |z'| <= 600, far from the subnormal range (e^-708).
 constexpr double kLargestDecay = 600.0;
 // T is carried by e^{i omega dt} (1 + i omega (dt' - dt)) when the step dt' differs from dt by
 // omega_max |dt' - dt| <= 1e-8: the linear factor is then exact to (1e-8)^2 / 2.
@@ -81,11 +91,12 @@ constexpr int kTimeResync = 64;
 
 template <int Tier>
 [[gnu::always_inline]] inline void carry_phase_loop(
-    int n, const double* __restrict k, const double* __restrict t_re, const double* __restrict t_im,
-    double* __restrict h_re, double* __restrict h_im, const double* __restrict ds,
-    double* __restrict eta) {
-  double acc[kLanes] = {};
-  for (int j = 0; j < n; ++j) {
+    int from, int to, const double* __restrict k, const double* __restrict t_re,
+    const double* __restrict t_im, double* __restrict h_re, double* __restrict h_im,
+    const double* __restrict ds, double* __restrict eta) {
+  double acc[kLanes];
+  for (int l = 0; l < kLanes; ++l) acc[l] = eta[l];
+  for (int j = from; j < to; ++j) {
     const double kj = k[j], tr = t_re[j], ti = t_im[j];
     double* __restrict hr = h_re + j * kLanes;
     double* __restrict hi = h_im + j * kLanes;
@@ -109,21 +120,22 @@ template <int Tier>
 }
 
 /// Carries H (per component, lane) by e^{-i k ds} and sums eta = Re sum H T per lane.
-FLOATSWEEP_VECTOR_CLONES void carry_phase(int n, int tier, const double* k, const double* t_re,
-                                          const double* t_im, double* h_re, double* h_im,
-                                          const double* ds, double* eta) {
+FLOATSWEEP_LANE_CLONES void carry_phase(int n, int tier, const double* k, const double* t_re,
+                                        const double* t_im, double* h_re, double* h_im,
+                                        const double* ds, double* eta) {
+  for (int l = 0; l < kLanes; ++l) eta[l] = 0.0;
   switch (tier) {
     case 0:
-      carry_phase_loop<0>(n, k, t_re, t_im, h_re, h_im, ds, eta);
+      carry_phase_loop<0>(0, n, k, t_re, t_im, h_re, h_im, ds, eta);
       break;
     case 1:
-      carry_phase_loop<1>(n, k, t_re, t_im, h_re, h_im, ds, eta);
+      carry_phase_loop<1>(0, n, k, t_re, t_im, h_re, h_im, ds, eta);
       break;
     case 2:
-      carry_phase_loop<2>(n, k, t_re, t_im, h_re, h_im, ds, eta);
+      carry_phase_loop<2>(0, n, k, t_re, t_im, h_re, h_im, ds, eta);
       break;
     default:
-      carry_phase_loop<3>(n, k, t_re, t_im, h_re, h_im, ds, eta);
+      carry_phase_loop<3>(0, n, k, t_re, t_im, h_re, h_im, ds, eta);
   }
 }
 
@@ -184,11 +196,10 @@ template <int Tier, bool Image>
 
 /// Carries E of components [0, n) by e^{k dz'}, Q of [0, n_image) by e^{-k dz'}, and sums the
 /// kinematics (the image term Q only below n_image).
-FLOATSWEEP_VECTOR_CLONES void carry_depth(int n, int n_image, int tier, const double* k,
-                                          const double* omega, const double* t_re,
-                                          const double* t_im, const double* h_re,
-                                          const double* h_im, double* e, double* q,
-                                          const double* dz, Sums& out) {
+FLOATSWEEP_LANE_CLONES void carry_depth(int n, int n_image, int tier, const double* k,
+                                        const double* omega, const double* t_re, const double* t_im,
+                                        const double* h_re, const double* h_im, double* e,
+                                        double* q, const double* dz, Sums& out) {
   // (written out, not in a lambda: the loops must be inlined into each clone)
 #define FLOATSWEEP_DEPTH_TIER(T)                                                          \
   carry_depth_loop<T, true>(0, n_image, k, omega, t_re, t_im, h_re, h_im, e, q, dz, out); \
@@ -369,6 +380,11 @@ void WavePoints::evaluate(std::span<const core::Vec3> points_m, double t_s,
   }
 }
 
+void WavePoints::forget(Batch& bt) {
+  bt.phase_valid = false;
+  bt.depth_count = bt.image_count = 0;
+}
+
 void WavePoints::evaluate_batch(int b, const core::Vec3* points_m, int count, Kinematics* out) {
   Batch& bt = batches_[static_cast<std::size_t>(b)];
   const double h = depth_m_;
@@ -383,7 +399,7 @@ void WavePoints::evaluate_batch(int b, const core::Vec3* points_m, int count, Ki
   if (resync) bt.age = 0;
   if (!deep_ && *std::max_element(z, z + kLanes) < -h) {
     // all below the sea floor, no water: the states wait (the next move is carried from here)
-    if (resync) bt.phase_valid = false;
+    if (resync) forget(bt);
     return;
   }
 
@@ -414,7 +430,10 @@ void WavePoints::evaluate_batch(int b, const core::Vec3* points_m, int count, Ki
     zs[l] = deep_ ? z[l] - eta[l] : h * ((z[l] - eta[l]) / column);
     if (wet[l] && first_wet < 0) first_wet = l;
   }
-  if (first_wet < 0) return;  // the depth state waits where it is
+  if (first_wet < 0) {  // all dry: the depth state waits where it is
+    if (resync) bt.depth_count = bt.image_count = 0;
+    return;
+  }
   // a dry lane keeps its E where it is (before any, it takes a wet lane's)
   for (int l = 0; l < kLanes; ++l)
     if (!wet[l]) zs[l] = bt.depth_count > 0 ? bt.zs_m[l] : zs[first_wet];

@@ -1,29 +1,28 @@
 #pragma once
 // The Wheeler-stretched kinematics of a WaveField at a fixed list of points that move a
-// little from one evaluation to the next (a line's Gauss points, once per time step), at a few
-// tens of flops per point and component instead of a cosine, a sine and three exponentials
-// (docs/environment.md section 4b).
+// little from one evaluation to the next (a line's Gauss points, once per time step), from
+// products and short polynomials instead of a cosine, a sine and three exponentials per point
+// and component (docs/environment.md section 4b).
 //
-// Per point and component it keeps the horizontal phase factor H = a e^{-i k s} (s the
-// position along the heading) and the depth factor E = e^{k z'} (z' the stretched height), and
-// carries them to the next evaluation's s and z' by the factors e^{-i k ds} and e^{k dz'}, from
-// their Taylor series cut where the remainder is below 2^-56 (a step of k |ds| or k |dz'| above
-// 1/8 is computed afresh). The time factor T = e^{i (omega t + phase)} is shared by the points
-// and turned by e^{i omega dt}. Then, per component, H T = a e^{i theta}, and
-//   eta = sum Re(H T),  u_h = sum omega c Re(H T),  w = -sum omega s Im(H T),
-//   du_h/dt = -sum omega^2 c Im(H T),  dw/dt = -sum omega^2 s Re(H T),
-// with c, s = (E +- e^{-2kh} / E) / (1 - e^{-2kh}) the depth factors of wave_kinematics.hpp.
-// Every state is recomputed exactly each kResyncEvaluations evaluations, which bounds the
-// round-off the products accumulate.
+// Per point and component it keeps the horizontal factor H = a e^{-i k s} (s the position
+// along the heading) and the depth factors E = c e^{k z'}, Q = c e^{-k (z' + 2h)} (z' the
+// stretched height, c = omega / (1 - e^{-2kh}); Q = 0 in deep water), and carries them to the
+// next evaluation's s and z' by e^{-i k ds} and e^{+-k dz'}, from their Taylor series cut where
+// the remainder is below 2^-54 (a step of k |ds| or k |dz'| above 1/8 is computed afresh). The
+// time factor T = e^{i (omega t + phase)} is shared by the points and turned by e^{i omega dt}.
+// Then H T = a e^{i theta} and
+//   eta = sum Re(H T),  u_h = sum (E + Q) Re(H T),  w = -sum (E - Q) Im(H T),
+//   du_h/dt = -sum omega (E + Q) Im(H T),  dw/dt = -sum omega (E - Q) Re(H T),
+// the sums of wave_kinematics.hpp. Every state is recomputed exactly each kResyncEvaluations
+// evaluations, which bounds the round-off the products accumulate.
 //
 // The elevation sums every component. The velocity and acceleration leave out, at each point,
-// the components whose depth factor at that z' makes them negligible: each left-out component
-// is at most kTolerance / N of the sea's sum a_j omega_j (velocity) and of sum a_j omega_j^2
-// (acceleration), N components. So, against WaveField::kinematics at the same points and
-// times, a velocity differs by at most kTolerance sum a_j omega_j in each axis, an acceleration
-// by kTolerance sum a_j omega_j^2, plus round-off; the elevation behind z' by round-off only.
+// the components negligible at its z': each left out is at most kTolerance / N of the sea's
+// sum a_j omega_j (velocity) and of sum a_j omega_j^2 (acceleration), N components. So,
+// against WaveField::kinematics at the same points and times, a velocity differs by at most
+// kTolerance sum a_j omega_j in each axis, an acceleration by kTolerance sum a_j omega_j^2,
+// plus round-off; the elevation behind z' by round-off only.
 
-#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -53,8 +52,8 @@ class WavePoints {
   /// of the components sorted by wavenumber (the rest are negligible there).
   int components_needed(double z_m) const;
 
-  /// Points are evaluated kLanes at a time, each lane with the same arithmetic: the result does
-  /// not depend on the vector width the processor offers.
+  /// Points are evaluated kLanes at a time, each lane with the same arithmetic whatever the
+  /// vector width the processor offers (AVX2 and AVX-512 give the same bits).
   static constexpr int kLanes = 8;
 
  private:
@@ -69,6 +68,8 @@ class WavePoints {
   };
 
   void update_time(double t_s);
+  /// Marks the batch's states for an exact recomputation at its next evaluation.
+  static void forget(Batch& bt);
   /// Points [first, first + count) of the call, count <= kLanes, as batch b.
   void evaluate_batch(int b, const core::Vec3* points_m, int count, Kinematics* out);
   /// H of lane `lane` of batch b at s_m, exactly.

@@ -357,19 +357,19 @@ void LineComponent::store_gauss_positions(const core::VecX& q) {
   node_load_at_.resize(node_loads_.size());
   for (std::size_t k = 0; k < node_loads_.size(); ++k)
     node_load_at_[k] = node_position(q, node_loads_[k].node);
-  const core::VecX u = internal(q);
   gauss_at_.resize(static_cast<std::size_t>(elements()));
   for (int e = 0; e < elements(); ++e) {
-    // gauss_positions() with the segment's Hermite values at the Gauss points (ElementShapes):
-    // each coordinate from its four unknowns only
+    // gauss_positions() with the segment's Hermite values at the Gauss points (ElementShapes),
+    // each coordinate from its node positions and tangents (r(0), r'(0), r(L), r'(L))
     const ElementShapes& sh = shapes_[static_cast<std::size_t>(segment_[e])];
     auto& at = gauss_at_[static_cast<std::size_t>(e)];
-    for (int g = 0; g < kGaussPoints; ++g) {
-      for (int i = 0; i < 3; ++i) {
-        double r = 0.0;
-        for (int l = 0; l < 4; ++l) r += sh.a[g][l] * u(8 * e + position_index(i, l));
-        at[g](i) = r;
-      }
+    for (int i = 0; i < 3; ++i) {
+      const double* u = q.data() + offset_ + 8 * e;
+      const double r0 = u[position_index(i, 0)] + (e == 0 ? ref_a_(i) : 0.0);
+      const double r1 = u[position_index(i, 2)] + (e == elements() - 1 ? ref_b_(i) : 0.0);
+      const double t0 = u[position_index(i, 1)], t1 = u[position_index(i, 3)];
+      for (int g = 0; g < kGaussPoints; ++g)
+        at[g](i) = sh.a[g][0] * r0 + sh.a[g][1] * t0 + sh.a[g][2] * r1 + sh.a[g][3] * t1;
     }
   }
 }
@@ -463,32 +463,35 @@ void LineComponent::update_water(double t) {
   // the Gauss points element by element, then the node loads' nodes
   const std::size_t gauss = gauss_at_.size() * kGaussPoints;
   if (waves) {
-    water_points_.clear();
-    for (const auto& at : gauss_at_)
-      water_points_.insert(water_points_.end(), at.begin(), at.end());
-    water_points_.insert(water_points_.end(), node_load_at_.begin(), node_load_at_.end());
+    water_points_.resize(gauss + node_load_at_.size());
+    for (std::size_t e = 0; e < gauss_at_.size(); ++e)
+      std::copy(gauss_at_[e].begin(), gauss_at_[e].end(), water_points_.begin() + e * kGaussPoints);
+    std::copy(node_load_at_.begin(), node_load_at_.end(), water_points_.begin() + gauss);
     water_kinematics_.resize(water_points_.size());
     wave_points_->evaluate(water_points_, t, water_kinematics_);
   }
-  // the fluid's velocity and acceleration at point i (at p): the current, and the ramped waves
-  auto fluid_at = [&](std::size_t i, const Vec3& p, Vec3& vel, Vec3& acc) {
-    vel = current_.empty() ? Vec3::Zero() : current_.velocity(p.z());
-    acc = Vec3::Zero();
+  // the fluid's velocity and acceleration at point i (at height z): the current, and the
+  // ramped waves
+  auto fluid_at = [&](std::size_t i, double z, Vec3& vel, Vec3& acc) {
     if (waves) {
-      vel += ramp * water_kinematics_[i].velocity;
+      vel = ramp * water_kinematics_[i].velocity;
       acc = ramp * water_kinematics_[i].acceleration;
+    } else {
+      vel.setZero();
+      acc.setZero();
     }
+    if (!current_.empty()) vel += current_.velocity(z);
   };
   fluid_.resize(static_cast<std::size_t>(elements()));
   for (std::size_t e = 0; e < fluid_.size(); ++e) {
     for (int g = 0; g < kGaussPoints; ++g) {
-      fluid_at(e * kGaussPoints + static_cast<std::size_t>(g), gauss_at_[e][g],
+      fluid_at(e * kGaussPoints + static_cast<std::size_t>(g), gauss_at_[e][g].z(),
                fluid_[e].velocity[g], fluid_[e].acceleration[g]);
     }
   }
   node_fluid_.resize(node_load_at_.size());
   for (std::size_t k = 0; k < node_fluid_.size(); ++k) {
-    fluid_at(gauss + k, node_load_at_[k], node_fluid_[k].first, node_fluid_[k].second);
+    fluid_at(gauss + k, node_load_at_[k].z(), node_fluid_[k].first, node_fluid_[k].second);
   }
   kinematics_s_ +=
       std::chrono::duration<double>(std::chrono::steady_clock::now() - clock_start).count();
