@@ -1,13 +1,17 @@
 #pragma once
 // Static equilibrium of the whole system under the mean loads: Newton on R(q, 0, 0) = 0 with
-// a backtracking line search. A coordinate with no restoring at all (a free yaw) and no load
-// on it is neutral: it stays where the case put it, and the result says so.
+// the exact tangent, damped by Deuflhard's error-oriented test of natural monotonicity
+// (docs/theory.md section 6). Converged when every free row's residual is within the
+// tolerance of its yardstick (time::scaled_residual), or within the round-off of the
+// coordinates it depends on (|R_i| <= tol s_i + 4 eps sum_j |K_ij| |q_j|: no representable
+// state is better). A coordinate with no restoring at all (a free yaw) and no load on it is
+// neutral: it stays where the case put it, and the result says so.
 
 #include <string>
 #include <vector>
 
+#include "engine/build/system.hpp"
 #include "engine/solve/linear_solver.hpp"
-#include "engine/system/system.hpp"
 
 namespace floatsweep::engine::analysis {
 
@@ -15,6 +19,9 @@ struct StaticOptions {
   double tolerance = 1e-10;  ///< scaled residual (see time/generalized_alpha.hpp)
   int max_iterations = 200;
   solve::SolverKind solver = solve::SolverKind::arrow;
+  /// Coordinates held at their value in q_start besides the system's fixed ones (a decay's
+  /// offset coordinate while the rest of the system finds its equilibrium).
+  std::vector<int> hold;
 };
 
 struct StaticResult {
@@ -22,11 +29,15 @@ struct StaticResult {
   int iterations = 0;
   double scaled_residual = 0.0;
   std::vector<std::string> neutral;  ///< coordinates held because nothing restores them
+  /// The scaled residual at the start of each iteration (history.size() == iterations + 1)
+  /// and the damping factor of the step taken in each (1: a full Newton step).
+  std::vector<double> history, steps;
 };
 
 /// Throws core::NumericalError (time 0, the coordinate) when there is no equilibrium: an
-/// unbalanced load on a coordinate without restoring, or no convergence.
-StaticResult solve_statics(const system::System& sys, const core::VecX& q_start,
+/// unbalanced load on a coordinate without restoring, no damped step that brings the system
+/// closer, or no convergence.
+StaticResult solve_statics(const build::System& sys, const core::VecX& q_start,
                            StaticOptions options = {});
 
 }  // namespace floatsweep::engine::analysis

@@ -41,12 +41,12 @@
 #include "engine/lines/node_loads.hpp"
 #include "engine/lines/rod_residual.hpp"
 #include "engine/model/model.hpp"
-#include "engine/system/assembly.hpp"
+#include "engine/system/component.hpp"
 
 namespace floatsweep::engine::lines {
 
-/// Half-bandwidth of a line's Newton block: an element couples 15 consecutive unknowns.
-inline constexpr int kLineHalfBandwidth = kElementDofs - 1;
+/// Half-bandwidth of a line's Newton block (its element's, RodLayout).
+inline constexpr int kLineHalfBandwidth = RodLayout::kHalfBandwidth;
 
 /// Penalty stiffness of an end, relative to EA / L_e of the end element (-).
 inline constexpr double kEndStiffnessFactor = 1e3;
@@ -90,27 +90,26 @@ class LineComponent : public system::Component {
   /// wave length in one step, and a Newton iteration then costs no wave sum. In statics the
   /// current acts at the Gauss points' actual positions.
   void set_water(environment::CurrentProfile current,
-                 std::shared_ptr<const environment::WaveField> waves, double ramp_s);
+                 std::shared_ptr<const environment::WaveField> waves);
   /// Wall time spent evaluating the water's kinematics at the Gauss points (update_water), s,
   /// since the line was made.
   double kinematics_seconds() const { return kinematics_s_; }
   /// Where the waves' kinematics were last evaluated (global, m): the Gauss points where the
   /// line was at the start of the step, element by element, then the node loads' nodes.
   const std::vector<core::Vec3>& wave_points() const { return water_points_; }
-  void start(double t_s, const core::VecX& q, const core::VecX& v) override;
+  void start(const system::StepContext& at, const core::VecX& q, const core::VecX& v) override;
   void set_outputs(LineOutputs outputs) { outputs_ = std::move(outputs); }
   /// Point masses, clump weights and buoyancy modules at nodes (node < 0 or > elements():
   /// std::invalid_argument).
   void set_node_loads(std::vector<NodeLoad> loads);
   const LineOutputs& outputs() const { return outputs_; }
-  void begin_step(double t_n_s, double h_s, double alpha_f) override;
+  void begin_step(const system::StepContext& step) override;
   /// The end nodes: at the step's residual time the spring holds each one at its target
   /// plus an offset F / k that follows the end force; the prediction puts it there, with
   /// that offset extrapolated from the last two steps. Their own Taylor series would carry
   /// the (-alpha_f / (1 - alpha_f))^n step-to-step mode of a nearly algebraic unknown
   /// (docs/theory.md section 7), which no Newton matrix of an earlier step removes in one go.
-  void predict(double t_n_s, double h_s, double alpha_f, double ramp, const core::VecX& q_n,
-               core::VecX& q) override;
+  void predict(const system::StepContext& step, const core::VecX& q_n, core::VecX& q) override;
   void end_step(double t_s, const core::VecX& q, const core::VecX& v) override;
 
   int offset() const { return offset_; }
@@ -186,6 +185,8 @@ class LineComponent : public system::Component {
   double t_ref_ = 1.0;
   double k_a_ = 0.0, k_b_ = 0.0;  ///< end penalty stiffnesses, N/m
   core::Vec3 ref_a_, ref_b_;      ///< r_ref of the ends (global, m)
+  /// R at the body's initial angles (body ends; the identity's rotation otherwise)
+  core::Mat3 rest_rotation_a_, rest_rotation_b_;
   core::VecX x0_;
   /// per element unknown: its factor between system and element units (T_ref for lambda)
   ElementVector element_factor_ = ElementVector::Ones();
@@ -195,7 +196,6 @@ class LineComponent : public system::Component {
   // the water (set_water) and its kinematics at the Gauss points for the current step
   environment::CurrentProfile current_;
   std::shared_ptr<const environment::WaveField> waves_;
-  double ramp_s_ = 0.0;
   std::vector<std::array<Vec3, kGaussPoints>> gauss_at_;  ///< per element, start of the step
   std::vector<FluidAtGauss> fluid_;                       ///< per element, this step
   std::vector<Vec3> node_load_at_;  ///< per node load, its node's position at the step's start
@@ -236,8 +236,9 @@ class LineComponent : public system::Component {
   core::Vec3 node_vector(const core::VecX& q, int n, int first) const;
   bool has_water() const { return !current_.empty() || (waves_ && !waves_->calm()); }
   void store_gauss_positions(const core::VecX& q);
-  /// The water's kinematics at the stored Gauss points at time t_s.
-  void update_water(double t_s);
+  /// The water's kinematics at the stored Gauss points at time t_s, the waves ramped in by
+  /// `ramp` (0..1).
+  void update_water(double t_s, double ramp);
 };
 
 }  // namespace floatsweep::engine::lines

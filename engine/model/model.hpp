@@ -1,5 +1,5 @@
 #pragma once
-// The Model: an immutable, typed image of one case file (../shared/docs/case-format.md).
+// The Model: an immutable, typed image of one case file (docs/input-reference.md).
 // io/case_reader fills it and does all validation; the engine only reads it.
 // Everything here is SI and angles are RADIANS (the reader converts the file's degrees),
 // except headings, which stay in degrees as the contract reports them (`*_deg`).
@@ -12,10 +12,10 @@
 #include <vector>
 
 #include "engine/core/errors.hpp"
+#include "engine/core/types.hpp"
 
 namespace floatsweep::model {
 
-using Vec3 = Eigen::Vector3d;
 using Vec6 = Eigen::Matrix<double, 6, 1>;
 using Mat3 = Eigen::Matrix3d;
 using Mat6 = Eigen::Matrix<double, 6, 6>;
@@ -117,8 +117,9 @@ struct HullLoad {
   std::string table_path;  ///< resolved; CSV columns angle_deg, cx, cy, cmz
   /// The table's rows (angle_deg, cx, cy, cmz), angle from 0 to 180 (mirrored) or 360.
   std::vector<std::array<double, 4>> table;
-  double coefficient = 0.0;      ///< `coefficient` model: F = c V^2, N s^2/m^2
-  Vec3 centre_m = Vec3::Zero();  ///< point of action, body axes; `morison`: (x, y, 0) of the axis
+  double coefficient = 0.0;  ///< `coefficient` model: F = c V^2, N s^2/m^2
+  core::Vec3 centre_m =
+      core::Vec3::Zero();  ///< point of action, body axes; `morison`: (x, y, 0) of the axis
   std::vector<MorisonStrip> strips;  ///< `morison` model (current only), in the file's order
 };
 
@@ -147,7 +148,7 @@ struct Body {
   std::string name;
   HydroRef hydro;
   double mass_kg = 0.0;
-  Vec3 cog_m = Vec3::Zero();              ///< body axes, relative to the reference point
+  core::Vec3 cog_m = core::Vec3::Zero();  ///< body axes, relative to the reference point
   Mat3 inertia_cog_kg_m2 = Mat3::Zero();  ///< about the cog, body axes (from radii or matrix)
   Vec6 position = Vec6::Zero();  ///< initial x y z (m) roll pitch yaw (rad), reference point
   HydrostaticsSource hydrostatics = HydrostaticsSource::none;
@@ -193,21 +194,21 @@ enum class LineEndKind { anchor, body, prescribed };
 
 struct LineEnd {
   LineEndKind kind = LineEndKind::anchor;
-  Vec3 point_m = Vec3::Zero();  ///< anchor/prescribed: global; body: body axes
+  core::Vec3 point_m = core::Vec3::Zero();  ///< anchor/prescribed: global; body: body axes
   std::string body;
   // prescribed motion: harmonic (amplitude, period, phase) or a time series of offsets
   bool prescribed_harmonic = false;
-  Vec3 amplitude_m = Vec3::Zero();
+  core::Vec3 amplitude_m = core::Vec3::Zero();
   double period_s = 0.0;
   double phase_rad = 0.0;
   std::vector<double> time_s;
-  std::vector<Vec3> offsets_m;
+  std::vector<core::Vec3> offsets_m;
   /// Rotational spring on the line's tangent at this end (risers with bending stiffness):
   /// energy k |tau - d|^2 / 2 with tau the unit tangent dr/ds (pointing from end a towards
   /// end b) and d `direction` (global; body axes for a body end, turning with the body);
   /// k ~ the moment per radian for small angles, N m/rad. 0: a pinned end.
   double rotational_stiffness_n_m_rad = 0.0;
-  Vec3 direction = Vec3::Zero();  ///< unit
+  core::Vec3 direction = core::Vec3::Zero();  ///< unit
   core::SourceLocation rotational_where;
   core::SourceLocation where;
 };
@@ -245,8 +246,8 @@ struct Line {
 // ---------------------------------------------------------------- connections
 struct ConnectionEnd {
   bool is_anchor = false;
-  std::string body;             ///< when !is_anchor
-  Vec3 point_m = Vec3::Zero();  ///< body axes on a body, global for an anchor
+  std::string body;                         ///< when !is_anchor
+  core::Vec3 point_m = core::Vec3::Zero();  ///< body axes on a body, global for an anchor
 };
 
 /// A spring (optionally with a damper) along the line between two points.
@@ -262,7 +263,9 @@ struct Connection {
 };
 
 // ---------------------------------------------------------------- analysis
-enum class AnalysisType { statics, decay, dynamic };
+/// statics: the equilibrium; decay, dynamic: time domain; offset: a static offset test (the
+/// equilibrium at each of a list of offsets of one body).
+enum class AnalysisType { statics, decay, dynamic, offset };
 enum class Interaction { none, iteration, combined };
 enum class WaveDrift { none, mean, newman, full_qtf };
 /// Linear solver of the Newton iterations: the arrow Gauss elimination, or SuiteSparse's
@@ -273,9 +276,8 @@ enum class NewtonSolver { arrow, sparse_lu };
 inline constexpr double kLineRhoInfinity = 0.8;
 /// Default Newton tolerance (scaled residual) of a time-domain case with lines (1e-8
 /// without lines). A line's force rows are measured by its reference tension T_ref, so 1e-6
-/// leaves ~1 N unbalanced at a node of a line at 1 MN; on the OC3 benchmark it moves the
-/// fairlead tension amplitude by 8e-7 of itself against 1e-10, and a tighter tolerance only
-/// makes the touchdown rows iterate (docs/validation.md, mooring lines).
+/// leaves ~1 N unbalanced at a node of a line at 1 MN; a tighter tolerance only makes the
+/// touchdown rows iterate (its effect on tensions: docs/validation.md, mooring lines).
 inline constexpr double kLineNewtonTolerance = 1e-6;
 
 struct Analysis {
@@ -283,13 +285,19 @@ struct Analysis {
   double duration_s = 0.0;
   double time_step_s = 0.0;
   double ramp_s = 0.0;
-  double output_interval_s = 0.0;  ///< 0: every step
+  double output_interval_s = 0.0;  ///< 0: every step (output_interval_s(Analysis))
   Interaction interaction = Interaction::combined;
   WaveDrift wave_drift = WaveDrift::none;
   // decay
   std::string decay_body;
   int decay_dof = 0;          ///< 0..5
   double decay_offset = 0.0;  ///< m, or rad for rotations
+  // offset test: the body moved by each offset in one DOF, or horizontally in one direction
+  std::string offset_body;
+  int offset_dof = 0;                          ///< 0..5, when no direction
+  std::optional<double> offset_direction_rad;  ///< horizontal direction from x, counter-clockwise
+  std::vector<double> offsets;                 ///< m, or rad for a rotational DOF
+  std::vector<int> offset_hold;  ///< the body's other DOFs held at their equilibrium (0..5)
   // integrator and Newton (case-file extensions, see docs/usage.md)
   double rho_infinity = 1.0;       ///< generalised-alpha spectral radius; 1 = trapezoidal
   double newton_tolerance = 1e-8;  ///< relative residual (kLineNewtonTolerance with lines)
@@ -299,6 +307,17 @@ struct Analysis {
   NewtonSolver newton_solver = NewtonSolver::arrow;
   core::SourceLocation where;
 };
+
+/// Whether the analysis integrates in time (decay, dynamic) or is static (statics, offset).
+inline bool has_time(const Analysis& a) {
+  return a.type == AnalysisType::decay || a.type == AnalysisType::dynamic;
+}
+
+/// The interval between recorded samples (s): output_interval_s, or every step when it is 0
+/// (the one place this default is written).
+inline double output_interval_s(const Analysis& a) {
+  return a.output_interval_s > 0.0 ? a.output_interval_s : a.time_step_s;
+}
 
 // ---------------------------------------------------------------- the case
 struct Case {

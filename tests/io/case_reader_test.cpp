@@ -205,7 +205,7 @@ TEST(CaseReader, DefaultsApplied) {
   EXPECT_TRUE(c.bodies[0].position.isZero());
   EXPECT_TRUE(c.connections[0].tension_only);
   EXPECT_DOUBLE_EQ(c.connections[0].damping_n_s_m, 0.0);
-  EXPECT_DOUBLE_EQ(c.analysis.output_interval_s, 0.1);
+  EXPECT_DOUBLE_EQ(model::output_interval_s(c.analysis), 0.1);  // every step
   EXPECT_DOUBLE_EQ(c.analysis.ramp_s, 0.0);
   EXPECT_EQ(c.analysis.interaction, model::Interaction::combined);
   EXPECT_EQ(c.analysis.wave_drift, model::WaveDrift::none);
@@ -250,7 +250,7 @@ TEST(CaseReader, MorisonStripsLandInTheModel) {
   EXPECT_DOUBLE_EQ(h.strips[0].z_bottom_m, -4.0);
   EXPECT_DOUBLE_EQ(h.strips[1].diameter_m, 9.4);
   EXPECT_DOUBLE_EQ(h.strips[1].cd, 0.55);
-  EXPECT_EQ(h.centre_m, model::Vec3(1.5, -2.0, 0.0));
+  EXPECT_EQ(h.centre_m, core::Vec3(1.5, -2.0, 0.0));
   EXPECT_TRUE(
       parse_case(with_strips(kStrips), "case.yaml", kDataDir).bodies[0].current.centre_m.isZero());
 }
@@ -544,7 +544,7 @@ TEST(CaseReaderErrors, DecayKeysOnADynamicAnalysis) {
   EXPECT_EQ(e.where().line, line_of(text, "dof: surge"));
   EXPECT_EQ(e.where().column, 3);
   EXPECT_EQ(e.where().key_path, "analysis.dof");
-  EXPECT_CONTAINS(e.expected(), "in a dynamic analysis (body, dof and offset are for type: decay)");
+  EXPECT_CONTAINS(e.expected(), "in a dynamic analysis (body, dof and offset are for type: decay or offset)");
 }
 
 TEST(CaseReaderErrors, DecayWithoutOffset) {
