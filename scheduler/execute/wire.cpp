@@ -179,6 +179,21 @@ std::string encode(const core::CaseResults& c) {
     w.doubles(ch.spectrum.omega_rad_s);
     w.doubles(ch.spectrum.density);
   }
+  // tables (a decay's cycles, an offset curve): path, then index, columns and scalars
+  auto put_column = [&](const core::TableColumn& col) {
+    w.text(col.name);
+    w.text(col.units);
+    w.doubles(col.values);
+  };
+  w.size(c.tables.size());
+  for (const auto& t : c.tables) {
+    w.text(t.path);
+    put_column(t.index);
+    w.size(t.columns.size());
+    for (const auto& col : t.columns) put_column(col);
+    w.size(t.scalars.size());
+    for (const auto& s : t.scalars) put_column(s);
+  }
   return w.take();
 }
 
@@ -206,6 +221,20 @@ core::CaseResults decode_results(const std::string& bytes) {
     ch.statistics = get_statistics(r);
     ch.spectrum.omega_rad_s = r.doubles();
     ch.spectrum.density = r.doubles();
+  }
+  auto get_column = [&](core::TableColumn& col) {
+    col.name = r.text();
+    col.units = r.text();
+    col.values = r.doubles();
+  };
+  c.tables.resize(r.bounded(r.size()));
+  for (auto& t : c.tables) {
+    t.path = r.text();
+    get_column(t.index);
+    t.columns.resize(r.bounded(r.size()));
+    for (auto& col : t.columns) get_column(col);
+    t.scalars.resize(r.bounded(r.size()));
+    for (auto& s : t.scalars) get_column(s);
   }
   r.finish();
   return c;

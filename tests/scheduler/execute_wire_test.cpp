@@ -64,6 +64,29 @@ TEST(ExecuteWire, ResultsRoundTripBitForBit) {
   EXPECT_EQ(out.channels[0].spectrum.density, in.channels[0].spectrum.density);
 }
 
+// A decay's or an offset test's table crosses whole: its index, columns and scalars.
+TEST(ExecuteWire, TablesCross) {
+  core::CaseResults in = sample_results();
+  core::Table t;
+  t.path = "offset";
+  t.index = {"offset", "m", {0.0, 2.5}};
+  t.columns = {{"restoring_force", "N", {0.0, 1e6}}, {"lines/l1/tension_a", "N", {8e5, 9e5}}};
+  t.scalars = {{"mean_period", "s", {125.5}}};
+  in.tables = {t, core::Table{"decay", {"cycle", "", {}}, {}, {}}};
+  const core::CaseResults out = wire::decode_results(wire::encode(in));
+  ASSERT_EQ(out.tables.size(), 2u);
+  EXPECT_EQ(out.tables[0].path, "offset");
+  EXPECT_EQ(out.tables[0].index.units, "m");
+  EXPECT_EQ(out.tables[0].index.values, t.index.values);
+  ASSERT_EQ(out.tables[0].columns.size(), 2u);
+  EXPECT_EQ(out.tables[0].columns[1].name, "lines/l1/tension_a");
+  EXPECT_EQ(out.tables[0].columns[1].values, t.columns[1].values);
+  ASSERT_EQ(out.tables[0].scalars.size(), 1u);
+  EXPECT_EQ(out.tables[0].scalars[0].values, t.scalars[0].values);
+  EXPECT_EQ(out.tables[1].path, "decay");
+  EXPECT_TRUE(out.tables[1].columns.empty());
+}
+
 // Every member of core::Statistics, each set to its own value, crosses unchanged (the wire
 // carries the members core::kStatisticFields lists, with counts as 64-bit integers).
 TEST(ExecuteWire, EveryStatisticCrossesBitForBit) {
