@@ -19,11 +19,10 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 
 // The decay analysis (post/decay.hpp) of the offset coordinate's record about its
 // equilibrium: table "decay", one row per cycle, the fitted damping as scalars.
-core::Table decay_table(const Recorder& recorder, const model::Case& c, const core::VecX& q_eq,
-                        double dt_s) {
+core::Table decay_table(const std::vector<core::Dataset>& datasets, const model::Case& c,
+                        const core::VecX& q_eq, double dt_s) {
   const int k = decay_coordinate(c);
   const int body = k / 6, dof = k % 6;
-  const auto datasets = recorder.datasets();
   const core::Dataset& motion = datasets.at(static_cast<std::size_t>(body));
   std::vector<double> x;
   for (std::size_t i = dof; i < motion.values.size(); i += 6) x.push_back(motion.values[i]);
@@ -96,13 +95,13 @@ RunOutcome run_case(const model::Case& c, const hydro::HydroLibrary& hydro, cons
       out.results.status = core::CaseStatus::failed;
       out.results.error = td.failure->what();
     }
-    if (c.analysis.type == model::AnalysisType::decay) {
-      out.results.tables.push_back(decay_table(recorder, c, out.statics.q, dt_out));
-    }
   }
   const auto t2 = std::chrono::steady_clock::now();
   out.results.time_s = recorder.time_s();
   out.results.datasets = recorder.datasets();
+  if (c.analysis.type == model::AnalysisType::decay) {
+    out.results.tables.push_back(decay_table(out.results.datasets, c, out.statics.q, dt_out));
+  }
   out.results.channels = post::summarise_channels(out.results.datasets, dt_out);
   out.timing.post_s = seconds_since(t2);
   out.timing.total_s = seconds_since(t0);

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "engine/analysis/decay.hpp"
 #include "engine/loads/applied_load.hpp"
 #include "engine/time/generalized_alpha.hpp"
 
@@ -65,11 +66,7 @@ TimeDomainResult run_time_domain(build::System& sys, const model::Analysis& anal
 
 core::VecX decay_start(const model::Case& c, const core::VecX& q_equilibrium) {
   core::VecX q = q_equilibrium;
-  for (std::size_t i = 0; i < c.bodies.size(); ++i) {
-    if (c.bodies[i].name == c.analysis.decay_body) {
-      q(6 * static_cast<Eigen::Index>(i) + c.analysis.decay_dof) += c.analysis.decay_offset;
-    }
-  }
+  q(decay_coordinate(c)) += c.analysis.decay_offset;
   return q;
 }
 
