@@ -205,9 +205,11 @@ void integrate_floor(double length_m, const RodProperties& rod, const SeabedCont
   // Exact integration over the parts of the element below the floor plane. The penetration
   // is a cubic in xi, the foundation force times A_l of degree 6: Gauss on each sub-interval
   // integrates it exactly, kink at the touchdown included. The moving interval ends add
-  // nothing to the tangent since the penetration is zero there.
+  // nothing to the tangent since the penetration, and with it these forces, is zero there.
+  // The damper (smooth at the contact, rod_terms::floor_damper) takes the element's own Gauss
+  // points, as rod_element_residual does for an element wholly on the floor.
   const double L = length_m;
-  const rod_terms::FloorCoefficients fc(seabed, rod.diameter_m);
+  const rod_terms::FloorCoefficients fc(seabed, rod);
   // z's Hermite unknowns (element indices of z1, z1', z2, z2'), and x's and y's
   constexpr int kZ[4] = {position_index(2, 0), position_index(2, 1), position_index(2, 2),
                          position_index(2, 3)};
@@ -215,35 +217,31 @@ void integrate_floor(double length_m, const RodProperties& rod, const SeabedCont
       {position_index(0, 0), position_index(0, 1), position_index(0, 2), position_index(0, 3)},
       {position_index(1, 0), position_index(1, 1), position_index(1, 2), position_index(1, 3)}};
   const bool friction = dynamics && seabed.friction > 0.0;
-  for (const auto& [x0, x1] : contact_intervals(L, state.u, seabed.depth_m)) {
+  const ContactIntervals parts = contact_intervals(L, state.u, seabed.depth_m);
+  if (parts.empty()) return;
+  for (const auto& [x0, x1] : parts) {
     for (int g = 0; g < kGaussPoints; ++g) {
       const double xi = x0 + (x1 - x0) * rule().xi[g];
       const double wl = rule().w[g] * (x1 - x0) * L;
       const std::array<double, 4> a = shape_values(L, xi).a;
-      double z = 0.0, z_t = 0.0, v[2] = {0.0, 0.0};  // v: the horizontal velocity
-      for (int l = 0; l < 4; ++l) {
-        z += a[l] * state.u(kZ[l]);
-        z_t += a[l] * state.u_dot(kZ[l]);
-      }
+      double z = 0.0, v[2] = {0.0, 0.0};  // v: the horizontal velocity
+      for (int l = 0; l < 4; ++l) z += a[l] * state.u(kZ[l]);
       if (friction)
         for (int h = 0; h < 2; ++h)
           for (int l = 0; l < 4; ++l) v[h] += a[l] * state.u_dot(kH[h][l]);
       rod_terms::FloorTangents t;
       const rod_terms::Floor f = rod_terms::floor_contact<kTangents>(
-          fc, -seabed.depth_m - z, z_t, v, dynamics, friction, kTangents ? &t : nullptr);
+          fc, -seabed.depth_m - z, v, friction, kTangents ? &t : nullptr);
       for (int l = 0; l < 4; ++l) {
         const double wa = wl * a[l];
         if (residual) {
-          (*residual)(kZ[l]) += wa * (f.fz_static + f.fz_dynamic);
+          (*residual)(kZ[l]) += wa * f.fz_static;
           if (friction)
             for (int h = 0; h < 2; ++h) (*residual)(kH[h][l]) += wa * f.fh[h];
         }
         if constexpr (kTangents) {
           out->residual_static(kZ[l]) += wa * f.fz_static;
           for (int k = 0; k < 4; ++k) out->stiffness_static(kZ[l], kZ[k]) += wa * t.dfz_dz * a[k];
-          if (!dynamics) continue;
-          out->residual_dynamic(kZ[l]) += wa * f.fz_dynamic;
-          for (int k = 0; k < 4; ++k) out->damping(kZ[l], kZ[k]) += wa * t.dfz_dzt * a[k];
           if (!friction) continue;
           for (int h = 0; h < 2; ++h) {
             out->residual_dynamic(kH[h][l]) += wa * f.fh[h];
@@ -253,6 +251,29 @@ void integrate_floor(double length_m, const RodProperties& rod, const SeabedCont
                 out->damping(kH[h][l], kH[j][k]) += wa * t.dfh_dv[h][j] * a[k];
             }
           }
+        }
+      }
+    }
+  }
+  if (!dynamics || !(fc.cd > 0.0)) return;
+  for (int g = 0; g < kGaussPoints; ++g) {
+    const double wl = rule().w[g] * L;
+    const std::array<double, 4> a = shape_values(L, rule().xi[g]).a;
+    double z = 0.0, z_t = 0.0;
+    for (int l = 0; l < 4; ++l) {
+      z += a[l] * state.u(kZ[l]);
+      z_t += a[l] * state.u_dot(kZ[l]);
+    }
+    const rod_terms::FloorDamper f =
+        rod_terms::floor_damper<kTangents>(fc, -seabed.depth_m - z, z_t);
+    for (int l = 0; l < 4; ++l) {
+      const double wa = wl * a[l];
+      if (residual) (*residual)(kZ[l]) += wa * f.fz;
+      if constexpr (kTangents) {
+        out->residual_dynamic(kZ[l]) += wa * f.fz;
+        for (int k = 0; k < 4; ++k) {
+          out->damping(kZ[l], kZ[k]) += wa * f.dfz_dzt * a[k];
+          out->stiffness_dynamic(kZ[l], kZ[k]) += wa * f.dfz_dz * a[k];
         }
       }
     }

@@ -45,16 +45,18 @@
 //   drag (relative velocity v = u_fluid - r_t, v_n = N v, v_t = tau tau^T v):
 //            1/2 rho_w d Cd_n |v_n| v_n + 1/2 rho_w pi d Cd_t |v_t| v_t   (MoorDyn's convention)
 //   sea floor, penetration delta = -depth - z > 0, contact width d:
-//            e_z d (k delta - c z_t)          (k Pa/m, c Pa s/m)
+//            e_z d (k delta - c z_t phi),  phi = delta^2 / (delta^2 + delta_r^2)
+//            (k Pa/m, c Pa s/m; delta_r = kFloorDamperRamp w / (k d), w the wet weight)
 //   sea-floor friction (dynamics), regularised Coulomb on the horizontal velocity v_h:
 //            -mu N v_h / sqrt(|v_h|^2 + v_e^2),  N = k d delta,  v_e = kFrictionSpeed_m_s
 //            (full Coulomb force above a few v_e, viscous below it; none in statics)
 // Hydrodynamic loads act per unstretched length (strain < a few per cent). Fluid kinematics
 // are given at the Gauss points and held fixed: their gradient is left out of dR/dU. The
-// floor terms act on the part of the element below the plane; the damper's force jumps at
-// the ends of that part, whose motion with U is left out of dR/dU (a velocity-dependent
-// term, singular where the line lies tangent to the floor): it changes Newton's rate in
-// dynamics, never the answer, and is absent in statics.
+// floor's spring and friction are integrated exactly over the part of the element below the
+// plane; both vanish at that part's ends, so their motion with U adds nothing to dR/dU. The
+// damper, smooth at the contact through phi, takes the element's own Gauss points. (A damper
+// switched on at delta = 0 jumps there: where a line lies tangent to the floor its integral
+// is not differentiable in U, and Newton cycled at grounded nodes.)
 //
 // ---------------------------------------------------------------- quadrature
 // 4-point Gauss-Legendre (exact to degree 7): it integrates every polynomial term exactly
@@ -170,6 +172,11 @@ RodProperties rod_properties(const model::LineType& type, double water_density_k
 /// Speed below which sea-floor friction is regularised (viscous), m/s: a hundredth of the
 /// ~1 m/s of a sliding chain's touchdown, so the Coulomb force is reached at slow drift.
 inline constexpr double kFrictionSpeed_m_s = 0.01;
+
+/// delta_r / delta_w, -: the floor damper builds up over the first quarter of the penetration
+/// delta_w = w / (k d) that the line's own weight gives; at delta_w it is at 16/17 (94 %) of c,
+/// at 2 delta_w at 98.5 %. A smooth start, not a physical constant (rod_terms::floor_contact).
+inline constexpr double kFloorDamperRamp = 0.25;
 
 /// The sea floor as an elastic foundation under the plane z = -depth_m.
 struct SeabedContact {

@@ -164,48 +164,50 @@ template <bool kTangents>
 
 /// The floor's coefficients per unit length of a rod of diameter d (the contact width).
 struct FloorCoefficients {
-  FloorCoefficients(const SeabedContact& seabed, double diameter_m)
-      : kd(seabed.stiffness_pa_per_m * diameter_m),
-        cd(seabed.damping_pa_s_per_m * diameter_m),
-        mu(seabed.friction) {}
+  FloorCoefficients(const SeabedContact& seabed, const RodProperties& rod)
+      : kd(seabed.stiffness_pa_per_m * rod.diameter_m),
+        cd(seabed.damping_pa_s_per_m * rod.diameter_m),
+        mu(seabed.friction) {
+    const double ramp = kFloorDamperRamp * rod.wet_weight_n_m / kd;
+    damper_ramp_m = (std::isfinite(ramp) && ramp > 0.0) ? ramp : 0.0;
+  }
   double kd;  ///< foundation stiffness k d, N/m per m
   double cd;  ///< foundation damping c d, N s/m per m
   double mu;  ///< Coulomb coefficient, -
+  /// delta_r (m): the penetration over which the damper builds up (0: a step at contact)
+  double damper_ramp_m = 0.0;
 };
 
 /// f0 of the floor at a point below its plane: the foundation (z) and the friction (x, y).
 struct Floor {
-  double fz_static;   ///< -k d delta, N/m
-  double fz_dynamic;  ///< c d z_t, N/m
-  double fh[2];       ///< mu N v_h / sqrt(|v_h|^2 + v_e^2), N = k d delta, N/m (0: no friction)
+  double fz_static;  ///< -k d delta, N/m
+  double fh[2];      ///< mu N v_h / sqrt(|v_h|^2 + v_e^2), N = k d delta, N/m (0: no friction)
 };
 
-/// d Floor / d (z, z_t, v_h).
+/// d Floor / d (z, v_h).
 struct FloorTangents {
   double dfz_dz;        ///< k d, N/m per m
-  double dfz_dzt;       ///< c d, N s/m per m
   double dfh_dz[2];     ///< through N: d delta / dz = -1
   double dfh_dv[2][2];  ///< mu N (delta_hj / s - v_h v_j / s^3)
 };
 
-/// The floor at a point with penetration delta = -depth - z > 0 (m), vertical speed z_t and
-/// horizontal velocity v_h (m/s). dynamics == false: the static spring alone; friction: the
-/// regularised Coulomb term (dynamics only, v_e = kFrictionSpeed_m_s).
+/// The floor at a point with penetration delta = -depth - z > 0 (m) and horizontal velocity
+/// v_h (m/s): the static spring, and with friction the regularised Coulomb term (dynamics
+/// only, v_e = kFrictionSpeed_m_s). Both vanish at delta = 0: integrated over the part of the
+/// element below the plane, their integral's derivative needs no term for that part's ends.
 template <bool kTangents>
 [[gnu::always_inline]] inline Floor floor_contact(const FloorCoefficients& c, double delta,
-                                                  double z_t, const double v_h[2], bool dynamics,
-                                                  bool friction, FloorTangents* t = nullptr) {
+                                                  const double v_h[2], bool friction,
+                                                  FloorTangents* t = nullptr) {
   Floor f;
   f.fz_static = -c.kd * delta;
-  f.fz_dynamic = dynamics ? c.cd * z_t : 0.0;
   f.fh[0] = f.fh[1] = 0.0;
   if constexpr (kTangents) {
     t->dfz_dz = c.kd;
-    t->dfz_dzt = dynamics ? c.cd : 0.0;
     t->dfh_dz[0] = t->dfh_dz[1] = 0.0;
     t->dfh_dv[0][0] = t->dfh_dv[0][1] = t->dfh_dv[1][0] = t->dfh_dv[1][1] = 0.0;
   }
-  if (!(dynamics && friction)) return f;
+  if (!friction) return f;
   const double ve = kFrictionSpeed_m_s;
   const double s = std::sqrt(v_h[0] * v_h[0] + v_h[1] * v_h[1] + ve * ve);
   const double mu_n = c.mu * c.kd * delta;  // N/m
@@ -216,6 +218,35 @@ template <bool kTangents>
       for (int j = 0; j < 2; ++j)
         t->dfh_dv[h][j] = mu_n * ((h == j ? 1.0 / s : 0.0) - v_h[h] * v_h[j] / (s * s * s));
     }
+  }
+  return f;
+}
+
+/// The floor damper's f0 (N/m) and its derivatives.
+struct FloorDamper {
+  double fz;       ///< c d z_t phi(delta), N/m
+  double dfz_dzt;  ///< c d phi, N s/m per m
+  double dfz_dz;   ///< -c d z_t phi'(delta), N/m per m
+};
+
+/// The damper at a point of penetration delta (m; <= 0: clear of the floor) and vertical
+/// speed z_t (m/s), phi = delta^2 / (delta^2 + delta_r^2) for delta > 0. phi and phi' vanish
+/// at the contact, so the damper is continuously differentiable in the point's position and
+/// is integrated at the element's own Gauss points, never split at the touchdown (a damper
+/// switched on at delta = 0, integrated over the contact part, made Newton cycle at grounded
+/// nodes). delta_r = 0 (a weightless rod): a step at contact.
+template <bool kTangents>
+[[gnu::always_inline]] inline FloorDamper floor_damper(const FloorCoefficients& c, double delta,
+                                                       double z_t) {
+  FloorDamper f{0.0, 0.0, 0.0};
+  if (!(delta > 0.0)) return f;
+  const double r2 = c.damper_ramp_m * c.damper_ramp_m, d2 = delta * delta;
+  const double phi = r2 > 0.0 ? d2 / (d2 + r2) : 1.0;
+  f.fz = c.cd * z_t * phi;
+  if constexpr (kTangents) {
+    f.dfz_dzt = c.cd * phi;
+    const double dphi = r2 > 0.0 ? 2.0 * delta * r2 / ((d2 + r2) * (d2 + r2)) : 0.0;
+    f.dfz_dz = -c.cd * z_t * dphi;
   }
   return f;
 }

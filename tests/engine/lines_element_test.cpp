@@ -75,10 +75,12 @@ ElementVector residual(double L, const ln::RodProperties& rod, const ln::SeabedC
 
 // Finite-difference step: absolute for the positions (m, whatever their distance from the
 // origin), tangents and rates; for lambda (1e4-1e6 N), in which the residual is linear, a
-// large relative step keeps round-off out of the small dG/dlambda block.
+// large relative step keeps round-off out of the small dG/dlambda block. The position step is
+// well below the floor damper's ramp (delta_r = 0.65 mm for this chain), whose curvature a
+// step of 1e-6 m turns into a truncation error of 8e-6.
 double step(int k, double value) {
   const bool lam = k == ln::lambda_index(0) || k == ln::lambda_index(1) || k == ln::lambda_index(2);
-  return lam ? 1e-3 * std::max(1.0, std::abs(value)) : 1e-6;
+  return lam ? 1e-3 * std::max(1.0, std::abs(value)) : 3e-7;
 }
 
 // Central-difference Jacobian of a residual part with respect to u (which = 0), u_dot (1) or
@@ -161,15 +163,13 @@ TEST_P(LinesElementTangent, EveryTangentEqualsTheFiniteDifferenceJacobian) {
       ASSERT_FALSE(parts.empty()) << c.what;
       ASSERT_TRUE(parts.front().first > 0 || parts.back().second < 1) << c.what;
     }
-    // The floor damper acts on the part below the floor plane, whose ends move with U; that
-    // velocity-dependent boundary term is left out of dR/dU on purpose (it is singular where
-    // the line is tangent to the floor), so dR/dU is compared without the damper.
-    auto sb_k = sb;
-    sb_k.damping_pa_s_per_m = 0;
+    // The floor damper is in dR/dU too: it starts from zero at the contact, so no term of
+    // the contact part's moving ends is missing (a damper switched on at the contact made
+    // this comparison fail and Newton cycle at grounded nodes).
     const auto o = ln::rod_element(L, rod, sb, s, &fluid, true);
-    const auto ok = ln::rod_element(L, rod, sb_k, s, &fluid, true);
-    const ElementMatrix k = ok.stiffness_static + ok.stiffness_dynamic;
-    EXPECT_LT(row_relative_error(k, fd_jacobian(L, rod, sb_k, s, &fluid, 0)), 2e-6) << c.what;
+    const auto& ok = o;
+    const ElementMatrix k = o.stiffness_static + o.stiffness_dynamic;
+    EXPECT_LT(row_relative_error(k, fd_jacobian(L, rod, sb, s, &fluid, 0)), 2e-6) << c.what;
     EXPECT_LT(row_relative_error(o.damping, fd_jacobian(L, rod, sb, s, &fluid, 1)), 2e-6) << c.what;
     EXPECT_LT(row_relative_error(o.mass, fd_jacobian(L, rod, sb, s, &fluid, 2)), 2e-6) << c.what;
     // the static part alone is usable: its tangent matches its own residual
@@ -179,7 +179,7 @@ TEST_P(LinesElementTangent, EveryTangentEqualsTheFiniteDifferenceJacobian) {
         << c.what;
     // and the dynamic part alone (drag and added mass through tau are small next to the
     // static terms, so they are checked on their own)
-    const ElementMatrix kd = fd_jacobian(L, rod, sb_k, s, &fluid, 0, Part::dynamic_only);
+    const ElementMatrix kd = fd_jacobian(L, rod, sb, s, &fluid, 0, Part::dynamic_only);
     EXPECT_GT(ok.stiffness_dynamic.norm(), 0) << c.what;
     EXPECT_LT((ok.stiffness_dynamic - kd).norm(), 1e-6 * ok.stiffness_dynamic.norm()) << c.what;
     // the two integrations of the same terms (rod_terms.hpp) agree: the residual-only kernel
