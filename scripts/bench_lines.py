@@ -4,11 +4,13 @@ system (campaigns/bench/oc3-moorings.yaml) with all three fairleads prescribed t
 in surge at a 100 s period, one simulated hour at dt = 0.1 s: wall time, real-time factor,
 Newton iterations and factorisations per step, the split between assembly and solve, and the
 fairlead tension mean and amplitude of each line; then 5, 10, 40 and 80 elements per line
-for the growth of the cost and the tension error against the finest."""
+for the growth of the cost and the tension error against the finest; then the same lines in a
+JONSWAP sea against calm water (issue 12)."""
 
 import json
 import os
 import re
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -88,6 +90,57 @@ def pick_cpu(fs, base, tmp):
         "CPU %d %.3f s" % (c, t) for c, t in sorted(times.items()))))
 
 
+def instructions(fs, case, out):
+    """Instructions executed in the time integration (run_time_domain) under callgrind: a
+    figure the other programs on the machine do not disturb."""
+    env = dict(os.environ, OMP_NUM_THREADS="1")
+    r = subprocess.run(["valgrind", "--tool=callgrind", "--callgrind-out-file=/dev/null",
+                        "--toggle-collect=*run_time_domain*", fs, "run", case, "-o", out,
+                        "--quiet"], capture_output=True, text=True, check=True, env=env)
+    return int(re.search(r"Collected : (\d+)", r.stderr).group(1))
+
+
+def waves_against_calm(fs, root, base, tmp):
+    """Issue 12, item 6: the same lines in the 100-component JONSWAP sea and in calm water, in
+    this one run: three of each, alternated, the fastest of each compared; then the
+    instructions of both over 150 simulated seconds (valgrind, when installed)."""
+    with open(os.path.join(root, "campaigns", "bench", "oc3-moorings-jonswap.yaml")) as f:
+        sea_text = f.read()
+    cases = {"calm": variant(base, 20, None, tmp)}
+    cases["sea"] = os.path.join(tmp, "oc3-moorings-jonswap.yaml")
+    with open(cases["sea"], "w") as f:
+        f.write(sea_text)
+    runs = {"calm": [], "sea": []}
+    for _ in range(3):
+        for name in ("calm", "sea"):
+            runs[name].append(run(fs, cases[name], os.path.join(tmp, "w-%s.h5" % name)))
+    best = {n: min(r, key=lambda x: x[0]["integration_s"]) for n, r in runs.items()}
+    print()
+    print("OC3 lines alone in the JONSWAP sea of the spar storm (H_s 6 m, T_p 10 s, 100 components;")
+    print("campaigns/bench/oc3-moorings-jonswap.yaml) against the same in calm water, 1 simulated hour")
+    for name, label in (("calm", "calm water"), ("sea", "JONSWAP sea")):
+        report(label, *best[name])
+    p_calm, p_sea = best["calm"][0], best["sea"][0]
+    kinematics = p_sea.get("kinematics_s")
+    if kinematics is not None:
+        print("  %-28s wave kinematics %.3f s (%.0f %% of the integration)"
+              % ("", kinematics, 100 * kinematics / p_sea["integration_s"]))
+    print("  sea / calm: integration %.2f x, whole run %.2f x (target <= 1.5 x)"
+          % (p_sea["integration_s"] / p_calm["integration_s"], p_sea["wall_s"] / p_calm["wall_s"]))
+    if shutil.which("valgrind"):
+        counts = {}
+        for name in ("calm", "sea"):
+            with open(cases[name]) as f:
+                text = f.read().replace("duration: 3600", "duration: 150")
+            short = os.path.join(tmp, "short-%s.yaml" % name)
+            with open(short, "w") as f:
+                f.write(text)
+            counts[name] = instructions(fs, short, os.path.join(tmp, "i-%s.h5" % name))
+        print("  sea / calm, instructions of the integration over 150 simulated s (callgrind):"
+              " %.2f x (%.0f M against %.0f M)"
+              % (counts["sea"] / counts["calm"], counts["sea"] / 1e6, counts["calm"] / 1e6))
+
+
 def main():
     fs, root = sys.argv[1], sys.argv[2]
     with open(os.path.join(root, "campaigns", "bench", "oc3-moorings.yaml")) as f:
@@ -158,6 +211,7 @@ def main():
             print("  %8d %7.2f %6.0f %8.2f %10.2f   %s"
                   % (n, p["wall_s"], p["simulated_s"] / p["wall_s"], p["newton_iterations"] / p["steps"],
                      p["wall_s"] / p20["wall_s"], errs))
+        waves_against_calm(fs, root, base, tmp)
 
 
 if __name__ == "__main__":

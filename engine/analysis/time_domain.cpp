@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "engine/analysis/decay.hpp"
+#include "engine/lines/line_component.hpp"
 #include "engine/loads/applied_load.hpp"
 #include "engine/time/generalized_alpha.hpp"
 
@@ -37,6 +38,14 @@ TimeDomainResult run_time_domain(build::System& sys, const model::Analysis& anal
   }
   time::GeneralizedAlpha stepper(sys, opts);
 
+  // the lines' water kinematics (begin_step and start): their clocks, from here on
+  auto kinematics_clock = [&sys] {
+    double seconds = 0.0;
+    for (const auto* line : sys.lines()) seconds += line->kinematics_seconds();
+    return seconds;
+  };
+  const double kinematics_before = kinematics_clock();
+
   time::Kinematics s;
   s.q = q_start;
   s.v = core::VecX::Zero(sys.size());
@@ -60,6 +69,7 @@ TimeDomainResult run_time_domain(build::System& sys, const model::Analysis& anal
   out.line_factorisations = stepper.total_block_factorisations();
   out.assembly_s = stepper.assembly_seconds();
   out.solve_s = stepper.solve_seconds();
+  out.kinematics_s = kinematics_clock() - kinematics_before;
   if (progress) progress(s.t_s, analysis.duration_s);
   return out;
 }

@@ -23,6 +23,7 @@ struct TimeDomainResult {
   long line_factorisations = 0;  ///< line blocks factorised (a whole matrix counts them all)
   double assembly_s = 0.0;       ///< wall time in residual and tangent assembly, s
   double solve_s = 0.0;          ///< wall time in the linear solver, s
+  double kinematics_s = 0.0;     ///< wall time evaluating the water's kinematics on lines, s
 };
 
 /// Integrates from q_start (at rest) to analysis.duration_s, recording every output_interval.

@@ -1,6 +1,7 @@
 #include "engine/lines/line_component.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -400,6 +401,8 @@ void LineComponent::set_water(environment::CurrentProfile current,
                               std::shared_ptr<const environment::WaveField> waves) {
   current_ = std::move(current);
   waves_ = std::move(waves);
+  wave_points_.reset();
+  if (waves_ && !waves_->calm()) wave_points_.emplace(*waves_);
 }
 
 void LineComponent::store_gauss_positions(const core::VecX& q) {
@@ -407,11 +410,16 @@ void LineComponent::store_gauss_positions(const core::VecX& q) {
   node_load_at_.resize(node_loads_.size());
   for (std::size_t k = 0; k < node_loads_.size(); ++k)
     node_load_at_[k] = node_position(q, node_loads_[k].node);
-  const core::VecX u = internal(q);
   gauss_at_.resize(static_cast<std::size_t>(elements()));
   for (int e = 0; e < elements(); ++e) {
-    gauss_at_[static_cast<std::size_t>(e)] = gauss_positions(
-        length_[static_cast<std::size_t>(e)], u.segment<kElementDofs>(Layout::element_first(e)));
+    // gauss_positions() with the segment's Hermite values at the Gauss points (ElementShapes),
+    // from the element's node positions and tangents (r(0), r'(0), r(L), r'(L))
+    const ElementShapes& sh = shapes_[static_cast<std::size_t>(segment_[e])];
+    const core::Vec3 r0 = node_position(q, e), t0 = node_vector(q, e, 1);
+    const core::Vec3 r1 = node_position(q, e + 1), t1 = node_vector(q, e + 1, 1);
+    auto& at = gauss_at_[static_cast<std::size_t>(e)];
+    for (int g = 0; g < kGaussPoints; ++g)
+      at[g] = sh.a[g][0] * r0 + sh.a[g][1] * t0 + sh.a[g][2] * r1 + sh.a[g][3] * t1;
   }
 }
 
@@ -498,27 +506,43 @@ void LineComponent::begin_step(const system::StepContext& step) {
 
 void LineComponent::update_water(double t, double ramp) {
   if (!has_water() || gauss_at_.size() != static_cast<std::size_t>(elements())) return;
-  const bool waves = waves_ && !waves_->calm() && ramp > 0.0;
-  // the fluid's velocity and acceleration at p: the current, and the ramped waves
-  auto fluid_at = [&](const Vec3& p, Vec3& vel, Vec3& acc) {
-    vel = current_.empty() ? Vec3::Zero() : current_.velocity(p.z());
-    acc = Vec3::Zero();
+  const auto clock_start = std::chrono::steady_clock::now();
+  const bool waves = wave_points_ && ramp > 0.0;
+  // the Gauss points element by element, then the node loads' nodes
+  const std::size_t gauss = gauss_at_.size() * kGaussPoints;
+  if (waves) {
+    water_points_.resize(gauss + node_load_at_.size());
+    for (std::size_t e = 0; e < gauss_at_.size(); ++e)
+      std::copy(gauss_at_[e].begin(), gauss_at_[e].end(), water_points_.begin() + e * kGaussPoints);
+    std::copy(node_load_at_.begin(), node_load_at_.end(), water_points_.begin() + gauss);
+    water_kinematics_.resize(water_points_.size());
+    wave_points_->evaluate(water_points_, t, water_kinematics_);
+  }
+  // the fluid's velocity and acceleration at point i (at height z): the current, and the
+  // ramped waves
+  auto fluid_at = [&](std::size_t i, double z, Vec3& vel, Vec3& acc) {
     if (waves) {
-      const auto k = waves_->kinematics(p.x(), p.y(), p.z(), t);
-      vel += ramp * k.velocity;
-      acc = ramp * k.acceleration;
+      vel = ramp * water_kinematics_[i].velocity;
+      acc = ramp * water_kinematics_[i].acceleration;
+    } else {
+      vel.setZero();
+      acc.setZero();
     }
+    if (!current_.empty()) vel += current_.velocity(z);
   };
   fluid_.resize(static_cast<std::size_t>(elements()));
   for (std::size_t e = 0; e < fluid_.size(); ++e) {
     for (int g = 0; g < kGaussPoints; ++g) {
-      fluid_at(gauss_at_[e][g], fluid_[e].velocity[g], fluid_[e].acceleration[g]);
+      fluid_at(e * kGaussPoints + static_cast<std::size_t>(g), gauss_at_[e][g].z(),
+               fluid_[e].velocity[g], fluid_[e].acceleration[g]);
     }
   }
   node_fluid_.resize(node_load_at_.size());
   for (std::size_t k = 0; k < node_fluid_.size(); ++k) {
-    fluid_at(node_load_at_[k], node_fluid_[k].first, node_fluid_[k].second);
+    fluid_at(gauss + k, node_load_at_[k].z(), node_fluid_[k].first, node_fluid_[k].second);
   }
+  kinematics_s_ +=
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - clock_start).count();
 }
 
 double LineComponent::lambda_at(const core::VecX& q, int k) const {

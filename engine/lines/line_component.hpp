@@ -36,6 +36,7 @@
 
 #include "engine/environment/current_profile.hpp"
 #include "engine/environment/wave_kinematics.hpp"
+#include "engine/environment/wave_points.hpp"
 #include "engine/lines/line_statics.hpp"
 #include "engine/lines/node_loads.hpp"
 #include "engine/lines/rod_residual.hpp"
@@ -90,6 +91,12 @@ class LineComponent : public system::Component {
   /// current acts at the Gauss points' actual positions.
   void set_water(environment::CurrentProfile current,
                  std::shared_ptr<const environment::WaveField> waves);
+  /// Wall time spent evaluating the water's kinematics at the Gauss points (update_water), s,
+  /// since the line was made.
+  double kinematics_seconds() const { return kinematics_s_; }
+  /// Where the waves' kinematics were last evaluated (global, m): the Gauss points where the
+  /// line was at the start of the step, element by element, then the node loads' nodes.
+  const std::vector<core::Vec3>& wave_points() const { return water_points_; }
   void start(const system::StepContext& at, const core::VecX& q, const core::VecX& v) override;
   void set_outputs(LineOutputs outputs) { outputs_ = std::move(outputs); }
   /// Point masses, clump weights and buoyancy modules at nodes (node < 0 or > elements():
@@ -193,6 +200,11 @@ class LineComponent : public system::Component {
   std::vector<FluidAtGauss> fluid_;                       ///< per element, this step
   std::vector<Vec3> node_load_at_;  ///< per node load, its node's position at the step's start
   std::vector<std::pair<Vec3, Vec3>> node_fluid_;  ///< per node load: u_f, a_f this step
+  /// the waves' kinematics at the Gauss points, element by element, then at the node loads
+  std::optional<environment::WavePoints> wave_points_;
+  std::vector<core::Vec3> water_points_;                   ///< scratch: those points
+  std::vector<environment::Kinematics> water_kinematics_;  ///< scratch: their kinematics
+  double kinematics_s_ = 0.0;                              ///< kinematics_seconds()
   // the end predictor (predict / end_step): the step being taken, and per end the offset
   // r - r_t of its node at the residual time of the last two steps
   struct EndHistory {

@@ -717,4 +717,59 @@ TEST(LinesDynamics, ArrowAndSparseLuGiveTheSameTensions) {
   EXPECT_LT(worst, 1e-9);
 }
 
+// 5. The waves' kinematics are taken where the Gauss points are: the cubic Hermite
+//    interpolation of the nodes (written out above) at the Gauss abscissae; the time they take
+//    is reported (and nothing in calm water).
+TEST(LinesDynamics, WavesAreEvaluatedAtTheGaussPointsAndTimed) {
+  auto text = [](const std::string& waves) {
+    return "floatsweep: 1\nname: line-in-waves\nenvironment:\n  water_depth: 100\n" + waves +
+           R"(line_types:
+  - {name: chain, diameter: 0.1, mass_per_length: 60, weight_in_water: 500, ea: 5.0e8,
+     cd_normal: 1.2, ca_normal: 1.0}
+lines:
+  - name: l1
+    end_a: {anchor: [-300, 0, -100]}
+    end_b: {anchor: [0, 20, -15]}
+    segments: [{type: chain, length: 340, elements: 12}]
+analysis: {type: dynamic, duration: 4, time_step: 0.1, ramp: 1}
+)";
+  };
+  const std::string sea =
+      "  waves: {spectrum: jonswap, hs: 4.0, tp: 9.0, heading: 20, omega_min: 0.3, omega_max: "
+      "1.8, components: 30}\n";
+  const auto c = fs::testing::case_from_yaml(text(sea));
+  auto sys = fs::engine::build::build_system(c);
+  const VecX q = sys.initial_q();
+  sys.start({2.0, 0.0, 0.0, 1.0}, q, VecX::Zero(sys.size()));  // past the ramp: the waves are in
+  const auto& line = *sys.lines().front();
+  const auto& points = line.wave_points();
+  ASSERT_EQ(points.size(), static_cast<std::size_t>(ln::kGaussPoints * line.elements()));
+  const double le = 340.0 / 12;
+  for (int e = 0; e < line.elements(); ++e) {
+    const Vec3 ra = line.node_position(q, e), rb = line.node_position(q, e + 1);
+    const Vec3 ta = node_tangent(line, q, e), tb = node_tangent(line, q, e + 1);
+    for (int g = 0; g < ln::kGaussPoints; ++g) {
+      const Vec3 expected = hermite(ra, ta, rb, tb, le, ln::gauss_xi()[g]).r;
+      EXPECT_LT((points[static_cast<std::size_t>(ln::kGaussPoints * e + g)] - expected).norm(),
+                1e-10)
+          << e << " " << g;
+    }
+  }
+  EXPECT_GT(line.kinematics_seconds(), 0.0);
+  for (const bool waves : {true, false}) {
+    const auto run_case = fs::testing::case_from_yaml(text(waves ? sea : ""));
+    auto s = fs::engine::build::build_system(run_case);
+    const auto eq = fs::engine::analysis::solve_statics(s, s.initial_q());
+    fs::engine::analysis::Recorder rec(s);
+    const auto run = fs::engine::analysis::run_time_domain(s, run_case.analysis, eq.q, rec);
+    ASSERT_FALSE(run.failure.has_value());
+    if (waves) {
+      EXPECT_GT(run.kinematics_s, 0.0);
+      EXPECT_LE(run.kinematics_s, s.lines().front()->kinematics_seconds());
+    } else {
+      EXPECT_EQ(run.kinematics_s, 0.0);
+    }
+  }
+}
+
 }  // namespace
