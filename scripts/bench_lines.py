@@ -101,23 +101,28 @@ def instructions(fs, case, out):
 
 
 def waves_against_calm(fs, root, base, tmp):
-    """Issue 12, item 6: the same lines in the 100-component JONSWAP sea and in calm water, in
-    this one run: three of each, alternated, the fastest of each compared; then the
+    """Issue 12, item 6: the same lines for 10 simulated minutes (the issue's figures: 0.57 s
+    calm, 13.3 s in the sea before WavePoints) in the 100-component JONSWAP sea and in calm
+    water, in this one run: five of each, alternated, the fastest of each compared; then the
     instructions of both over 150 simulated seconds (valgrind, when installed)."""
     with open(os.path.join(root, "campaigns", "bench", "oc3-moorings-jonswap.yaml")) as f:
         sea_text = f.read()
-    cases = {"calm": variant(base, 20, None, tmp)}
-    cases["sea"] = os.path.join(tmp, "oc3-moorings-jonswap.yaml")
+    cases = {"calm": variant(base, 20, None, tmp, 600)}
+    cases["sea"] = os.path.join(tmp, "oc3-moorings-jonswap-600.yaml")
     with open(cases["sea"], "w") as f:
-        f.write(sea_text)
-    runs = {"calm": [], "sea": []}
-    for _ in range(3):
-        for name in ("calm", "sea"):
-            runs[name].append(run(fs, cases[name], os.path.join(tmp, "w-%s.h5" % name)))
-    best = {n: min(r, key=lambda x: x[0]["integration_s"]) for n, r in runs.items()}
+        f.write(sea_text.replace("duration: 3600", "duration: 600"))
     print()
     print("OC3 lines alone in the JONSWAP sea of the spar storm (H_s 6 m, T_p 10 s, 100 components;")
-    print("campaigns/bench/oc3-moorings-jonswap.yaml) against the same in calm water, 1 simulated hour")
+    print("campaigns/bench/oc3-moorings-jonswap.yaml) against the same in calm water, 10 simulated minutes")
+    runs = {"calm": [], "sea": []}
+    try:
+        for _ in range(5):
+            for name in ("calm", "sea"):
+                runs[name].append(run(fs, cases[name], os.path.join(tmp, "w-%s.h5" % name)))
+    except subprocess.CalledProcessError as e:
+        print("  the %s run failed: %s" % (name, (e.stderr or "").strip().splitlines()[:1]))
+        return
+    best = {n: min(r, key=lambda x: x[0]["integration_s"]) for n, r in runs.items()}
     for name, label in (("calm", "calm water"), ("sea", "JONSWAP sea")):
         report(label, *best[name])
     p_calm, p_sea = best["calm"][0], best["sea"][0]
@@ -131,7 +136,7 @@ def waves_against_calm(fs, root, base, tmp):
         counts = {}
         for name in ("calm", "sea"):
             with open(cases[name]) as f:
-                text = f.read().replace("duration: 3600", "duration: 150")
+                text = f.read().replace("duration: 600", "duration: 150")
             short = os.path.join(tmp, "short-%s.yaml" % name)
             with open(short, "w") as f:
                 f.write(text)

@@ -388,7 +388,8 @@ void WavePoints::forget(Batch& bt) {
 void WavePoints::evaluate_batch(int b, const core::Vec3* points_m, int count, Kinematics* out) {
   Batch& bt = batches_[static_cast<std::size_t>(b)];
   const double h = depth_m_;
-  for (int l = 0; l < count; ++l) out[l] = Kinematics{};
+  // (the lane loops have no branches, so that they are vector instructions too; the rare
+  // exact recomputations are apart)
   double s[kLanes], z[kLanes];
   for (int l = 0; l < kLanes; ++l) {
     const core::Vec3& p = points_m[l < count ? l : count - 1];  // spare lanes repeat the last
@@ -399,6 +400,7 @@ void WavePoints::evaluate_batch(int b, const core::Vec3* points_m, int count, Ki
   if (resync) bt.age = 0;
   if (!deep_ && *std::max_element(z, z + kLanes) < -h) {
     // all below the sea floor, no water: the states wait (the next move is carried from here)
+    for (int l = 0; l < count; ++l) out[l] = Kinematics{};
     if (resync) forget(bt);
     return;
   }
@@ -408,14 +410,20 @@ void WavePoints::evaluate_batch(int b, const core::Vec3* points_m, int count, Ki
   double ds_max = 0.0;
   for (int l = 0; l < kLanes; ++l) {
     ds[l] = s[l] - bt.s_m[l];
-    if (!bt.phase_valid || resync || k_max_ * std::abs(ds[l]) > kLargeStep) {
-      exact_phase(b, l, s[l]);
-      ds[l] = 0.0;
-    }
-    bt.s_m[l] = s[l];
     ds_max = std::max(ds_max, std::abs(ds[l]));
   }
-  bt.phase_valid = true;
+  if (!bt.phase_valid || resync || k_max_ * ds_max > kLargeStep) {
+    ds_max = 0.0;
+    for (int l = 0; l < kLanes; ++l) {
+      if (!bt.phase_valid || resync || k_max_ * std::abs(ds[l]) > kLargeStep) {
+        exact_phase(b, l, s[l]);
+        ds[l] = 0.0;
+      }
+      ds_max = std::max(ds_max, std::abs(ds[l]));
+    }
+    bt.phase_valid = true;
+  }
+  for (int l = 0; l < kLanes; ++l) bt.s_m[l] = s[l];
   double eta[kLanes];
   carry_phase(n_, tier(k_max_ * ds_max), k_.data(), t_re_.data(), t_im_.data(), phase_re(b),
               phase_im(b), ds, eta);
@@ -423,20 +431,22 @@ void WavePoints::evaluate_batch(int b, const core::Vec3* points_m, int count, Ki
   // Wheeler stretching, as WaveField::stretched_z: z', or no water at the point
   bool wet[kLanes];
   double zs[kLanes];
-  int first_wet = -1;
+  bool any_wet = false;
   for (int l = 0; l < kLanes; ++l) {
     const double column = h + eta[l];
-    wet[l] = deep_ ? z[l] <= eta[l] : (z[l] >= -h && z[l] <= eta[l] && column > 0.0);
+    wet[l] = deep_ ? z[l] <= eta[l] : ((z[l] >= -h) & (z[l] <= eta[l]) & (column > 0.0));
     zs[l] = deep_ ? z[l] - eta[l] : h * ((z[l] - eta[l]) / column);
-    if (wet[l] && first_wet < 0) first_wet = l;
+    any_wet |= wet[l];
   }
-  if (first_wet < 0) {  // all dry: the depth state waits where it is
+  if (!any_wet) {  // all dry: the depth state waits where it is
+    for (int l = 0; l < count; ++l) out[l] = Kinematics{};
     if (resync) bt.depth_count = bt.image_count = 0;
     return;
   }
   // a dry lane keeps its E where it is (before any, it takes a wet lane's)
+  const double z_wet = zs[std::find(wet, wet + kLanes, true) - wet];
   for (int l = 0; l < kLanes; ++l)
-    if (!wet[l]) zs[l] = bt.depth_count > 0 ? bt.zs_m[l] : zs[first_wet];
+    zs[l] = wet[l] ? zs[l] : (bt.depth_count > 0 ? bt.zs_m[l] : z_wet);
 
   // The components to carry: those needed at some wet lane (the last count first, as z' moves
   // little), and those already carried while none of them decays below e^-600 at any lane.
@@ -461,7 +471,11 @@ void WavePoints::evaluate_batch(int b, const core::Vec3* points_m, int count, Ki
   if (!deep_) {
     double k_limit = kBottomKh / h;
     if (z_low + h > 0.0) k_limit = std::min(k_limit, kBottomNegligible / (z_low + h));
-    imaged = static_cast<int>(std::lower_bound(k_.begin(), k_.end(), k_limit) - k_.begin());
+    imaged = bt.image_count;  // the last count first
+    const auto last = static_cast<std::size_t>(imaged);
+    if (fresh ||
+        !((imaged == 0 || k_[last - 1] < k_limit) && (last == k_.size() || k_[last] >= k_limit)))
+      imaged = static_cast<int>(std::lower_bound(k_.begin(), k_.end(), k_limit) - k_.begin());
     if (!fresh) imaged = std::max(imaged, bt.image_count);
     imaged = std::min(imaged, carried);
   }
@@ -471,24 +485,31 @@ void WavePoints::evaluate_batch(int b, const core::Vec3* points_m, int count, Ki
   const double k_top = carried > 0 ? k_[static_cast<std::size_t>(carried - 1)] : 0.0;
   for (int l = 0; l < kLanes; ++l) {
     dz[l] = zs[l] - bt.zs_m[l];
-    if (fresh || k_top * std::abs(dz[l]) > kLargeStep) {
-      exact_depth(b, l, 0, carried, zs[l]);
-      exact_image(b, l, 0, imaged, zs[l]);
-      dz[l] = 0.0;
-    } else {
-      if (carried > bt.depth_count) exact_depth(b, l, bt.depth_count, carried, bt.zs_m[l]);
-      if (imaged > bt.image_count) exact_image(b, l, bt.image_count, imaged, bt.zs_m[l]);
-    }
-    bt.zs_m[l] = zs[l];
     dz_max = std::max(dz_max, std::abs(dz[l]));
   }
+  if (fresh || k_top * dz_max > kLargeStep || carried > bt.depth_count || imaged > bt.image_count) {
+    dz_max = 0.0;
+    for (int l = 0; l < kLanes; ++l) {
+      if (fresh || k_top * std::abs(dz[l]) > kLargeStep) {
+        exact_depth(b, l, 0, carried, zs[l]);
+        exact_image(b, l, 0, imaged, zs[l]);
+        dz[l] = 0.0;
+      } else {
+        if (carried > bt.depth_count) exact_depth(b, l, bt.depth_count, carried, bt.zs_m[l]);
+        if (imaged > bt.image_count) exact_image(b, l, bt.image_count, imaged, bt.zs_m[l]);
+      }
+      dz_max = std::max(dz_max, std::abs(dz[l]));
+    }
+  }
+  for (int l = 0; l < kLanes; ++l) bt.zs_m[l] = zs[l];
   bt.depth_count = carried;
   bt.image_count = imaged;
-  if (carried == 0) return;
   Sums sums;
-  carry_depth(carried, imaged, tier(k_top * dz_max), k_.data(), omega_.data(), t_re_.data(),
-              t_im_.data(), phase_re(b), phase_im(b), depth(b), image(b), dz, sums);
+  if (carried > 0)
+    carry_depth(carried, imaged, tier(k_top * dz_max), k_.data(), omega_.data(), t_re_.data(),
+                t_im_.data(), phase_re(b), phase_im(b), depth(b), image(b), dz, sums);
   for (int l = 0; l < count; ++l) {
+    out[l] = Kinematics{};  // zero in air and below the floor
     if (!wet[l]) continue;
     out[l].velocity = core::Vec3(sums.u_h[l] * cos_heading_, sums.u_h[l] * sin_heading_, sums.w[l]);
     out[l].acceleration =

@@ -415,11 +415,15 @@ void LineComponent::store_gauss_positions(const core::VecX& q) {
     // gauss_positions() with the segment's Hermite values at the Gauss points (ElementShapes),
     // from the element's node positions and tangents (r(0), r'(0), r(L), r'(L))
     const ElementShapes& sh = shapes_[static_cast<std::size_t>(segment_[e])];
-    const core::Vec3 r0 = node_position(q, e), t0 = node_vector(q, e, 1);
-    const core::Vec3 r1 = node_position(q, e + 1), t1 = node_vector(q, e + 1, 1);
+    const double* u = q.data() + offset_;
     auto& at = gauss_at_[static_cast<std::size_t>(e)];
-    for (int g = 0; g < kGaussPoints; ++g)
-      at[g] = sh.a[g][0] * r0 + sh.a[g][1] * t0 + sh.a[g][2] * r1 + sh.a[g][3] * t1;
+    for (int i = 0; i < 3; ++i) {
+      const double r0 = u[Layout::position(e, i)] + (e == 0 ? ref_a_(i) : 0.0);
+      const double r1 = u[Layout::position(e + 1, i)] + (e + 1 == elements() ? ref_b_(i) : 0.0);
+      const double t0 = u[Layout::tangent(e, i)], t1 = u[Layout::tangent(e + 1, i)];
+      for (int g = 0; g < kGaussPoints; ++g)
+        at[g](i) = sh.a[g][0] * r0 + sh.a[g][1] * t0 + sh.a[g][2] * r1 + sh.a[g][3] * t1;
+    }
   }
 }
 
