@@ -90,6 +90,7 @@ RunOutcome run_case(const model::Case& c, const hydro::HydroLibrary& hydro, cons
     out.timing.line_factorisations = td.line_factorisations;
     out.timing.assembly_s = td.assembly_s;
     out.timing.solve_s = td.solve_s;
+    out.timing.kinematics_s = td.kinematics_s;
     dt_out = model::output_interval_s(c.analysis);
     if (td.failure) {
       out.results.status = core::CaseStatus::failed;

@@ -28,6 +28,8 @@ struct RunTiming {
   long line_factorisations = 0;  ///< line blocks factorised
   double assembly_s = 0.0;       ///< part of integration_s spent assembling
   double solve_s = 0.0;          ///< part of integration_s spent in the linear solver
+  double kinematics_s =
+      0.0;  ///< part of integration_s evaluating the water at the lines (not in assembly_s)
 };
 
 struct RunOutcome {

@@ -28,8 +28,7 @@ void print_profile(const model::Case& c, const engine::analysis::RunTiming& t, d
   io::JsonWriter j;
   j.begin_object();
   j.key("case").string(c.name);
-  j.key("simulated_s")
-      .number(model::has_time(c.analysis) ? c.analysis.duration_s : 0.0);
+  j.key("simulated_s").number(model::has_time(c.analysis) ? c.analysis.duration_s : 0.0);
   j.key("wall_s").number(t.total_s + write_s);
   j.key("statics_s").number(t.statics_s);
   j.key("integration_s").number(t.integration_s);
@@ -41,6 +40,7 @@ void print_profile(const model::Case& c, const engine::analysis::RunTiming& t, d
   j.key("line_factorisations").integer(t.line_factorisations);
   j.key("assembly_s").number(t.assembly_s);
   j.key("solve_s").number(t.solve_s);
+  j.key("kinematics_s").number(t.kinematics_s);
   j.key("peak_rss_kib").integer(peak_rss_kib());
   j.end_object();
   std::cout << j.str() << '\n';

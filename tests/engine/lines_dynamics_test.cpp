@@ -32,6 +32,7 @@
 #include "engine/lines/rod_element.hpp"
 #include "engine/loads/applied_load.hpp"
 #include "engine/time/generalized_alpha.hpp"
+#include "io/case_reader.hpp"
 #include "tests/engine/case_text.hpp"
 
 namespace fs = floatsweep;
@@ -769,6 +770,28 @@ analysis: {type: dynamic, duration: 4, time_step: 0.1, ramp: 1}
     } else {
       EXPECT_EQ(run.kinematics_s, 0.0);
     }
+  }
+}
+
+// The OC3 moorings (fairleads prescribed) for an hour in the 100-component JONSWAP sea of the
+// spar storm, the case an engineer runs first: time-domain Newton cycled between two states at
+// a node lying on the floor (line1 node 2 at t = 3,380.2 s with seed 1; with full Newton at
+// 1,680.2 s with seed 3) while the floor damper switched on at the contact (line-model.md §2).
+TEST(LinesDynamics, Oc3MooringsRunTheHourInAnIrregularSea) {
+  const std::string path =
+      std::string(FLOATSWEEP_SOURCE_DIR) + "/campaigns/bench/oc3-moorings-jonswap.yaml";
+  for (const auto& [seed, reuse] : {std::pair{1, true}, std::pair{3, false}}) {
+    auto c = fs::io::read_case(path);
+    ASSERT_EQ(c.analysis.duration_s, 3600.0);
+    c.environment.waves.seed = static_cast<std::uint64_t>(seed);
+    c.analysis.newton_reuse_tangent = reuse;
+    if (!reuse) c.analysis.duration_s = 1700.0;  // full Newton costs 4 x: past its stall
+    auto sys = fs::engine::build::build_system(c);
+    const auto eq = fs::engine::analysis::solve_statics(sys, sys.initial_q());
+    fs::engine::analysis::Recorder rec(sys);
+    const auto run = fs::engine::analysis::run_time_domain(sys, c.analysis, eq.q, rec);
+    EXPECT_FALSE(run.failure.has_value())
+        << "seed " << seed << ": " << (run.failure ? run.failure->what() : "");
   }
 }
 
