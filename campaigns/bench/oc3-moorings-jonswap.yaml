@@ -14,7 +14,7 @@ environment:
           omega_min: 0.25, omega_max: 2.0, components: 100, seed: 1}
 line_types:
   - {name: chain, diameter: 0.09, mass_per_length: 77.7066, weight_in_water: 698.094,
-     ea: 384.243e6, cd_normal: 1.6, cd_tangential: 0.05, ca_normal: 1.0, ca_tangential: 0.0}
+     ea: 384.243e6, cd_normal: 1.6, cd_tangential: 0.1, ca_normal: 1.0, ca_tangential: 0.0}
 lines:
   - name: line1
     end_a: {anchor: [-853.8700, 0.0000, -320]}

@@ -4,15 +4,15 @@ floatsweep: 1
 # to fairleads at 5.2 m and 70 m depth, line 1 along -x (downwind of the hull), 120 degrees
 # apart. All three fairleads move together 5 m in surge with a 100 s period, ramped in over
 # the first 100 s, for one simulated hour at dt = 0.1 s. Line hydrodynamics as MoorDyn's OC3
-# input (Cd normal 1.6, axial 0.05, Ca normal 1, axial 0). scripts/bench_lines.py runs it
-# with 5, 10, 20, 40 and 80 elements per line.
+# test input (Cd normal 1.6, axial 0.1 on the same law 1/2 rho pi d Cd_t |v_t| v_t, Ca normal 1,
+# axial 0). scripts/bench_lines.py runs it with 5, 10, 20, 40 and 80 elements per line.
 name: oc3-moorings
 environment:
   water_depth: 320
   gravity: 9.80665
 line_types:
   - {name: chain, diameter: 0.09, mass_per_length: 77.7066, weight_in_water: 698.094,
-     ea: 384.243e6, cd_normal: 1.6, cd_tangential: 0.05, ca_normal: 1.0, ca_tangential: 0.0}
+     ea: 384.243e6, cd_normal: 1.6, cd_tangential: 0.1, ca_normal: 1.0, ca_tangential: 0.0}
 lines:
   - name: line1
     end_a: {anchor: [-853.8700, 0.0000, -320]}

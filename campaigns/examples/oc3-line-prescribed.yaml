@@ -10,7 +10,7 @@ environment:
   current: {heading: 0, profile: [[0, 0.5], [320, 0.2]]}
 line_types:
   - {name: chain, diameter: 0.09, mass_per_length: 77.7066, weight_in_water: 698.094,
-     ea: 384.243e6, mbl: 6.0e6, cd_normal: 1.6, cd_tangential: 0.05, ca_normal: 1.0,
+     ea: 384.243e6, mbl: 6.0e6, cd_normal: 1.6, cd_tangential: 0.1, ca_normal: 1.0,
      ca_tangential: 0.0}
 lines:
   - name: line1

@@ -28,7 +28,7 @@ hydro:
   - {name: spar, wamit: ../../../shared/data/hydro/oc3_hywind_spar/spar, memory: 60}
 line_types:
   - {name: chain, diameter: 0.09, mass_per_length: 77.7066, weight_in_water: 698.094,
-     ea: 384.243e6, cd_normal: 1.6, cd_tangential: 0.05, ca_normal: 1.0, ca_tangential: 0.0}
+     ea: 384.243e6, cd_normal: 1.6, cd_tangential: 0.1, ca_normal: 1.0, ca_tangential: 0.0}
 bodies:
   - name: spar
     hydro: {set: spar, body: 1}

@@ -197,6 +197,49 @@ std::string RodLayout::name(int k) {
 
 namespace {
 
+// 5-point Gauss-Legendre on [0, 1]: exact to degree 9, the damper's z_t delta A_l.
+constexpr std::array<double, 5> kDamperXi = {
+    0.5 - 0.5 * 0.9061798459386640, 0.5 - 0.5 * 0.5384693101056831, 0.5,
+    0.5 + 0.5 * 0.5384693101056831, 0.5 + 0.5 * 0.9061798459386640};
+constexpr std::array<double, 5> kDamperW = {0.5 * 0.2369268850561891, 0.5 * 0.4786286704993665,
+                                            0.5 * 0.5688888888888889, 0.5 * 0.4786286704993665,
+                                            0.5 * 0.2369268850561891};
+
+// The floor damper over the element's parts below the plane (rod_terms::floor_damper): its
+// force, z_t delta / delta_w times A_l, is a polynomial of degree 9, integrated exactly, so
+// that the element wholly on the floor and the one partly on it are one integral.
+template <bool kTangents>
+void integrate_damper(double L, const rod_terms::FloorCoefficients& fc, const ElementState& state,
+                      const ContactIntervals& parts, ElementOutput* out, ElementVector* residual) {
+  constexpr int kZ[4] = {position_index(2, 0), position_index(2, 1), position_index(2, 2),
+                         position_index(2, 3)};
+  const double depth = fc.depth_m;
+  for (const auto& [x0, x1] : parts) {
+    for (std::size_t g = 0; g < kDamperXi.size(); ++g) {
+      const double xi = x0 + (x1 - x0) * kDamperXi[g];
+      const double wl = kDamperW[g] * (x1 - x0) * L;
+      const std::array<double, 4> a = shape_values(L, xi).a;
+      double z = 0.0, z_t = 0.0;
+      for (int l = 0; l < 4; ++l) {
+        z += a[l] * state.u(kZ[l]);
+        z_t += a[l] * state.u_dot(kZ[l]);
+      }
+      const rod_terms::FloorDamper f = rod_terms::floor_damper<kTangents>(fc, -depth - z, z_t);
+      for (int l = 0; l < 4; ++l) {
+        const double wa = wl * a[l];
+        if (residual) (*residual)(kZ[l]) += wa * f.fz;
+        if constexpr (kTangents) {
+          out->residual_dynamic(kZ[l]) += wa * f.fz;
+          for (int k = 0; k < 4; ++k) {
+            out->damping(kZ[l], kZ[k]) += wa * f.dfz_dzt * a[k];
+            out->stiffness_dynamic(kZ[l], kZ[k]) += wa * f.dfz_dz * a[k];
+          }
+        }
+      }
+    }
+  }
+}
+
 // add_seabed, with or without its tangents (out).
 template <bool kTangents>
 void integrate_floor(double length_m, const RodProperties& rod, const SeabedContact& seabed,
@@ -205,9 +248,8 @@ void integrate_floor(double length_m, const RodProperties& rod, const SeabedCont
   // Exact integration over the parts of the element below the floor plane. The penetration
   // is a cubic in xi, the foundation force times A_l of degree 6: Gauss on each sub-interval
   // integrates it exactly, kink at the touchdown included. The moving interval ends add
-  // nothing to the tangent since the penetration, and with it these forces, is zero there.
-  // The damper (smooth at the contact, rod_terms::floor_damper) takes the element's own Gauss
-  // points, as rod_element_residual does for an element wholly on the floor.
+  // nothing to the tangent since the penetration, and with it every floor force (the damper
+  // in proportion to it, rod_terms::floor_damper), is zero there.
   const double L = length_m;
   const rod_terms::FloorCoefficients fc(seabed, rod);
   // z's Hermite unknowns (element indices of z1, z1', z2, z2'), and x's and y's
@@ -230,8 +272,9 @@ void integrate_floor(double length_m, const RodProperties& rod, const SeabedCont
         for (int h = 0; h < 2; ++h)
           for (int l = 0; l < 4; ++l) v[h] += a[l] * state.u_dot(kH[h][l]);
       rod_terms::FloorTangents t;
-      const rod_terms::Floor f = rod_terms::floor_contact<kTangents>(
-          fc, -seabed.depth_m - z, v, friction, kTangents ? &t : nullptr);
+      const double delta = -seabed.depth_m - z;
+      const rod_terms::Floor f =
+          rod_terms::floor_contact<kTangents>(fc, delta, v, friction, kTangents ? &t : nullptr);
       for (int l = 0; l < 4; ++l) {
         const double wa = wl * a[l];
         if (residual) {
@@ -255,32 +298,18 @@ void integrate_floor(double length_m, const RodProperties& rod, const SeabedCont
       }
     }
   }
-  if (!dynamics || !(fc.cd > 0.0)) return;
-  for (int g = 0; g < kGaussPoints; ++g) {
-    const double wl = rule().w[g] * L;
-    const std::array<double, 4> a = shape_values(L, rule().xi[g]).a;
-    double z = 0.0, z_t = 0.0;
-    for (int l = 0; l < 4; ++l) {
-      z += a[l] * state.u(kZ[l]);
-      z_t += a[l] * state.u_dot(kZ[l]);
-    }
-    const rod_terms::FloorDamper f =
-        rod_terms::floor_damper<kTangents>(fc, -seabed.depth_m - z, z_t);
-    for (int l = 0; l < 4; ++l) {
-      const double wa = wl * a[l];
-      if (residual) (*residual)(kZ[l]) += wa * f.fz;
-      if constexpr (kTangents) {
-        out->residual_dynamic(kZ[l]) += wa * f.fz;
-        for (int k = 0; k < 4; ++k) {
-          out->damping(kZ[l], kZ[k]) += wa * f.dfz_dzt * a[k];
-          out->stiffness_dynamic(kZ[l], kZ[k]) += wa * f.dfz_dz * a[k];
-        }
-      }
-    }
-  }
+  if (dynamics && fc.cd > 0.0) integrate_damper<kTangents>(L, fc, state, parts, out, residual);
 }
 
 }  // namespace
+
+void add_floor_damper(double length_m, const RodProperties& rod, const SeabedContact& seabed,
+                      const ElementState& state, const ContactIntervals& parts,
+                      ElementVector& residual) {
+  const rod_terms::FloorCoefficients fc(seabed, rod);
+  if (!(fc.cd > 0.0)) return;
+  integrate_damper<false>(length_m, fc, state, parts, nullptr, &residual);
+}
 
 void add_seabed(double length_m, const RodProperties& rod, const SeabedContact& seabed,
                 const ElementState& state, bool dynamics, ElementOutput* out,

@@ -45,28 +45,27 @@
 //   drag (relative velocity v = u_fluid - r_t, v_n = N v, v_t = tau tau^T v):
 //            1/2 rho_w d Cd_n |v_n| v_n + 1/2 rho_w pi d Cd_t |v_t| v_t   (MoorDyn's convention)
 //   sea floor, penetration delta = -depth - z > 0, contact width d:
-//            e_z d (k delta - c z_t phi),  phi = delta^2 / (delta^2 + delta_r^2)
-//            (k Pa/m, c Pa s/m; delta_r = kFloorDamperRamp w / (k d), w the wet weight)
+//            e_z d (k delta - c z_t delta / delta_w)   (k Pa/m, c Pa s/m; Hunt and
+//            Crossley's damping, c at the penetration delta_w = w / (k d) of the wet weight w)
 //   sea-floor friction (dynamics), regularised Coulomb on the horizontal velocity v_h:
 //            -mu N v_h / sqrt(|v_h|^2 + v_e^2),  N = k d delta,  v_e = kFrictionSpeed_m_s
 //            (full Coulomb force above a few v_e, viscous below it; none in statics)
 // Hydrodynamic loads act per unstretched length (strain < a few per cent). Fluid kinematics
 // are given at the Gauss points and held fixed: their gradient is left out of dR/dU. The
-// floor's spring and friction are integrated exactly over the part of the element below the
-// plane; both vanish at that part's ends, so their motion with U adds nothing to dR/dU. The
-// damper, smooth at the contact through phi, takes the element's own Gauss points. (A damper
-// switched on at delta = 0 jumps there: where a line lies tangent to the floor its integral
-// is not differentiable in U, and Newton cycled at grounded nodes.)
+// floor's spring, damper and friction are integrated over the part of the element below the
+// plane; all three vanish at that part's ends, so their motion with U adds nothing to dR/dU.
+// (A damper switched on at delta = 0 jumps there: where a line lies tangent to the floor its
+// integral is not differentiable in U, and Newton cycled at grounded nodes.)
 //
 // ---------------------------------------------------------------- quadrature
 // 4-point Gauss-Legendre (exact to degree 7): it integrates every polynomial term exactly
 // (K0, K1 and lambda r' A_l' of degree 6, M with constant tau). |r'| (in the constraint) and
 // the drag are smooth but not polynomial; FEAMooring takes 6 points for them, but 6 changed
 // no statics figure of tests/engine/lines_statics_test.cpp beyond 1e-7 relative and costs
-// half as much again in every residual. The sea-floor terms (degree 6) are integrated
-// exactly: 4 points on each sub-interval below the floor plane, split at
-// the roots of the cubic height, so quadrature does not blur the touchdown kink (the cubic
-// interpolation across it still limits the accuracy there: docs/line-model.md).
+// half as much again in every residual. The sea-floor terms are integrated exactly: 4 points
+// for the spring (degree 6) and 5 for the damper (degree 9) on each sub-interval below the
+// floor plane, split at the roots of the cubic height, so quadrature does not blur the touchdown
+// kink (the cubic interpolation across it still limits the accuracy there: docs/line-model.md).
 
 #include <Eigen/Dense>
 #include <array>
@@ -173,11 +172,6 @@ RodProperties rod_properties(const model::LineType& type, double water_density_k
 /// ~1 m/s of a sliding chain's touchdown, so the Coulomb force is reached at slow drift.
 inline constexpr double kFrictionSpeed_m_s = 0.01;
 
-/// delta_r / delta_w, -: the floor damper builds up over the first quarter of the penetration
-/// delta_w = w / (k d) that the line's own weight gives; at delta_w it is at 16/17 (94 %) of c,
-/// at 2 delta_w at 98.5 %. A smooth start, not a physical constant (rod_terms::floor_contact).
-inline constexpr double kFloorDamperRamp = 0.25;
-
 /// The sea floor as an elastic foundation under the plane z = -depth_m.
 struct SeabedContact {
   bool enabled = true;
@@ -269,6 +263,13 @@ ElementOutput rod_element(double length_m, const RodProperties& rod, const Seabe
 /// The sea-floor foundation terms of one element (part of rod_element): added to `out`'s
 /// static and dynamic residuals and tangents, and/or to `residual` (their sum), either may be
 /// null. Assumes seabed.enabled.
+/// The floor damper alone, added to `residual` (dynamics; rod_element_residual's element
+/// lying wholly on the floor takes its spring and friction at its own Gauss points).
+/// `parts`: contact_intervals of the element.
+void add_floor_damper(double length_m, const RodProperties& rod, const SeabedContact& seabed,
+                      const ElementState& state, const ContactIntervals& parts,
+                      ElementVector& residual);
+
 void add_seabed(double length_m, const RodProperties& rod, const SeabedContact& seabed,
                 const ElementState& state, bool dynamics, ElementOutput* out,
                 ElementVector* residual = nullptr);

@@ -126,22 +126,21 @@ rod_element_residual(const ElementShapes& sh, const RodProperties& rod, const Se
     add_seabed(sh.length_m, rod, seabed, state, dynamics, nullptr, &r);  // a touchdown
     return r;
   }
-  // Lying on the floor over its whole length: the floor's Gauss points are the element's
-  // own, so add_seabed's terms come from the shapes at hand (the same sums).
+  // Lying on the floor over its whole length: the spring's and the friction's Gauss points
+  // are the element's own, so add_seabed's terms come from the shapes at hand (the same sums);
+  // the damper takes its own rule.
   const rod_terms::FloorCoefficients fc(seabed, rod);
   const bool friction = dynamics && seabed.friction > 0.0;
-  PerGauss z, z_t, fz, vh[2] = {}, fh[2];
+  PerGauss z, fz, vh[2] = {}, fh[2];
   at_gauss(sh.at, x[2], z);
-  at_gauss(sh.at, xd[2], z_t);
   if (friction)
     for (int h = 0; h < 2; ++h) at_gauss(sh.at, xd[h], vh[h]);
-  const bool damper = dynamics && fc.cd > 0.0;
+  if (dynamics) add_floor_damper(sh.length_m, rod, seabed, state, parts, r);
   for (int g = 0; g < G; ++g) {
     const double vh_g[2] = {vh[0][g], vh[1][g]};
     const double delta = -seabed.depth_m - z[g];
     const rod_terms::Floor f = rod_terms::floor_contact<false>(fc, delta, vh_g, friction);
-    const double fd = damper ? rod_terms::floor_damper<false>(fc, delta, z_t[g]).fz : 0.0;
-    fz[g] = sh.wl[g] * (f.fz_static + fd);
+    fz[g] = sh.wl[g] * f.fz_static;
     for (int h = 0; h < 2; ++h) fh[h][g] = sh.wl[g] * f.fh[h];
   }
   for (int l = 0; l < 4; ++l) {

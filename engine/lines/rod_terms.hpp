@@ -165,17 +165,20 @@ template <bool kTangents>
 /// The floor's coefficients per unit length of a rod of diameter d (the contact width).
 struct FloorCoefficients {
   FloorCoefficients(const SeabedContact& seabed, const RodProperties& rod)
-      : kd(seabed.stiffness_pa_per_m * rod.diameter_m),
+      : depth_m(seabed.depth_m),
+        kd(seabed.stiffness_pa_per_m * rod.diameter_m),
         cd(seabed.damping_pa_s_per_m * rod.diameter_m),
         mu(seabed.friction) {
-    const double ramp = kFloorDamperRamp * rod.wet_weight_n_m / kd;
-    damper_ramp_m = (std::isfinite(ramp) && ramp > 0.0) ? ramp : 0.0;
+    const double dw = rod.wet_weight_n_m / kd;
+    weight_penetration_m = (std::isfinite(dw) && dw > 0.0) ? dw : 0.0;
   }
-  double kd;  ///< foundation stiffness k d, N/m per m
-  double cd;  ///< foundation damping c d, N s/m per m
-  double mu;  ///< Coulomb coefficient, -
-  /// delta_r (m): the penetration over which the damper builds up (0: a step at contact)
-  double damper_ramp_m = 0.0;
+  double depth_m;  ///< the floor plane's depth, m
+  double kd;       ///< foundation stiffness k d, N/m per m
+  double cd;       ///< foundation damping c d, N s/m per m
+  double mu;       ///< Coulomb coefficient, -
+  /// delta_w = w / (k d) (m): the penetration of the rod's own weight, where the damper is c
+  /// (0: a weightless or buoyant rod, whose damper is c at any penetration)
+  double weight_penetration_m = 0.0;
 };
 
 /// f0 of the floor at a point below its plane: the foundation (z) and the friction (x, y).
@@ -229,24 +232,23 @@ struct FloorDamper {
   double dfz_dz;   ///< -c d z_t phi'(delta), N/m per m
 };
 
-/// The damper at a point of penetration delta (m; <= 0: clear of the floor) and vertical
-/// speed z_t (m/s), phi = delta^2 / (delta^2 + delta_r^2) for delta > 0. phi and phi' vanish
-/// at the contact, so the damper is continuously differentiable in the point's position and
-/// is integrated at the element's own Gauss points, never split at the touchdown (a damper
-/// switched on at delta = 0, integrated over the contact part, made Newton cycle at grounded
-/// nodes). delta_r = 0 (a weightless rod): a step at contact.
+/// The damper at a point of penetration delta > 0 (m) and vertical speed z_t (m/s), in
+/// proportion to the penetration as Hunt and Crossley's contact damping (1975):
+/// phi = delta / delta_w, c at the penetration of the rod's own weight. It vanishes at the
+/// contact like the spring, so it is integrated over the part below the plane as the spring
+/// is, and the part's moving ends add nothing to dR/dU (a damper switched on at delta = 0 jumps
+/// there, and made Newton cycle at grounded nodes). delta_w = 0: c at any penetration.
 template <bool kTangents>
 [[gnu::always_inline]] inline FloorDamper floor_damper(const FloorCoefficients& c, double delta,
                                                        double z_t) {
   FloorDamper f{0.0, 0.0, 0.0};
   if (!(delta > 0.0)) return f;
-  const double r2 = c.damper_ramp_m * c.damper_ramp_m, d2 = delta * delta;
-  const double phi = r2 > 0.0 ? d2 / (d2 + r2) : 1.0;
+  const double dw = c.weight_penetration_m;
+  const double phi = dw > 0.0 ? delta / dw : 1.0;
   f.fz = c.cd * z_t * phi;
   if constexpr (kTangents) {
     f.dfz_dzt = c.cd * phi;
-    const double dphi = r2 > 0.0 ? 2.0 * delta * r2 / ((d2 + r2) * (d2 + r2)) : 0.0;
-    f.dfz_dz = -c.cd * z_t * dphi;
+    f.dfz_dz = dw > 0.0 ? -c.cd * z_t / dw : 0.0;
   }
   return f;
 }

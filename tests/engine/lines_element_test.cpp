@@ -75,12 +75,10 @@ ElementVector residual(double L, const ln::RodProperties& rod, const ln::SeabedC
 
 // Finite-difference step: absolute for the positions (m, whatever their distance from the
 // origin), tangents and rates; for lambda (1e4-1e6 N), in which the residual is linear, a
-// large relative step keeps round-off out of the small dG/dlambda block. The position step is
-// well below the floor damper's ramp (delta_r = 0.65 mm for this chain), whose curvature a
-// step of 1e-6 m turns into a truncation error of 8e-6.
+// large relative step keeps round-off out of the small dG/dlambda block.
 double step(int k, double value) {
   const bool lam = k == ln::lambda_index(0) || k == ln::lambda_index(1) || k == ln::lambda_index(2);
-  return lam ? 1e-3 * std::max(1.0, std::abs(value)) : 3e-7;
+  return lam ? 1e-3 * std::max(1.0, std::abs(value)) : 1e-6;
 }
 
 // Central-difference Jacobian of a residual part with respect to u (which = 0), u_dot (1) or

@@ -29,7 +29,7 @@ name: oc3-refresh
 environment: {water_depth: 320}
 line_types:
   - {name: chain, diameter: 0.09, mass_per_length: 77.7066, weight_in_water: 698.094,
-     ea: 384.243e6, cd_normal: 1.6, cd_tangential: 0.05, ca_normal: 1.0, ca_tangential: 0.0}
+     ea: 384.243e6, cd_normal: 1.6, cd_tangential: 0.1, ca_normal: 1.0, ca_tangential: 0.0}
 lines:
 )";
   const char* ends[3][2] = {{"[-853.8700, 0.0000, -320]", "[-5.2000, 0.0000, -70]"},
