@@ -158,3 +158,24 @@ Mesh ship_mesh(const ShipParticulars& s, int along, int girth) {
 }
 
 }  // namespace floatsweep::engine::panel
+
+namespace floatsweep::engine::panel {
+
+Mesh hemisphere_mesh(double r, int around, int down) {
+  if (!(r > 0 && around >= 3 && down >= 1))
+    throw std::invalid_argument("hemisphere_mesh: r > 0, around >= 3, down >= 1");
+  Mesh m;
+  const double pi = std::numbers::pi;
+  add_grid(
+      m,
+      [&](double s, double u) {
+        const double polar = pi / 2 * (1 + u), azimuth = 2 * pi * s;  // from the waterline down
+        return core::Vec3(r * std::sin(polar) * std::cos(azimuth),
+                          r * std::sin(polar) * std::sin(azimuth), r * std::cos(polar));
+      },
+      around, down, [](const core::Vec3&) { return core::Vec3::Zero(); });
+  m.bodies = {{0, m.size()}};
+  return m;
+}
+
+}  // namespace floatsweep::engine::panel

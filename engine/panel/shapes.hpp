@@ -36,3 +36,11 @@ double ship_breadth_factor(const ShipParticulars& ship, double x_m);
 double ship_bilge_radius(const ShipParticulars& ship);
 
 }  // namespace floatsweep::engine::panel
+
+namespace floatsweep::engine::panel {
+
+/// The lower half of a sphere of radius r (m) centred on the free surface: `around` panels
+/// round the waterline and `down` rings from it to the bottom pole (triangles there).
+Mesh hemisphere_mesh(double r_m, int around, int down);
+
+}  // namespace floatsweep::engine::panel
