@@ -3,26 +3,32 @@
 // Rankine kernel 1/|x - xi|:
 //   potential  P(x) = int_S 1 / |x - xi| dS(xi)        (m)
 //   velocity   V(x) = int_S grad_x 1 / |x - xi| dS(xi)  (-)
-// by Gauss points on the panel's bilinear map, subdivided where x is close to the panel
-// (the subdivision grows with the panel's size over the distance, up to kMaxSubdivision),
-// and, for x at the panel's own centroid, the principal value: V's normal part is zero on a
-// flat panel and P is the exact flat-polygon integral (Hess and Smith 1964).
+// exactly for the panel projected on its mean plane where x is within kExactWithin panel sizes
+// (radius about the centre) of it, by 2 x 2 Gauss points on its bilinear map farther away;
+// for x at the panel's own centroid the principal value: V's normal part is zero on a flat
+// panel and P is the exact flat-polygon integral (Hess and Smith 1964).
 
 #include "engine/core/types.hpp"
 #include "engine/panel/mesh.hpp"
 
 namespace floatsweep::engine::panel {
 
-/// Most sub-panels per side of a panel when the field point is near it.
-inline constexpr int kMaxSubdivision = 8;
+/// Distance (in panel radii) within which the exact formulas are used.
+inline constexpr double kExactWithin = 8.0;
 
 struct SourceInfluence {
   double potential = 0.0;                    ///< P, m
   core::Vec3 velocity = core::Vec3::Zero();  ///< V, -
 };
 
-/// At x, off the panel (or at a distance from it no smaller than about its size / 100).
+/// At x, off the panel's edges.
 SourceInfluence source_influence(const std::array<core::Vec3, 4>& corners, const core::Vec3& x);
+
+/// Exact for the panel projected on its mean plane, at any x off its edges: the in-plane
+/// velocity from the edges' line integrals of 1/r (the divergence theorem in the plane), the
+/// normal one from the solid angle (van Oosterom and Strackee 1983), the potential from both,
+/// int dS / r = oint (rho . nu) / r dl - z^2 int dS / r^3.
+SourceInfluence exact_influence(const std::array<core::Vec3, 4>& corners, const core::Vec3& x);
 
 /// At the panel's own centroid: P exact for the panel projected on its mean plane, and V's
 /// normal part zero (the principal value; the jump -2 pi sigma is the caller's).

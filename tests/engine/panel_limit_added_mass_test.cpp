@@ -23,6 +23,7 @@
 
 #include "engine/panel/limit_added_mass.hpp"
 #include "engine/panel/shapes.hpp"
+#include "engine/panel/source_panel.hpp"
 
 namespace fs = floatsweep;
 namespace pn = fs::engine::panel;
@@ -82,6 +83,51 @@ TEST(PanelLimitAddedMass, HemisphereAgainstTheDoubleBodyAndWamit) {
   for (const double e : e33_inf) EXPECT_LT(e, 0.02);
   if (have_wamit) {
     EXPECT_LT(e11_inf.back(), 0.04);
+  }
+}
+
+}  // namespace
+
+namespace {
+
+// The exact flat-panel influence against subdivided Gauss quadrature at points from 0.3 to
+// 5 panel sizes away, on both sides, and above an edge.
+TEST(PanelSourceInfluence, ExactFormulaMatchesQuadrature) {
+  using fs::core::Vec3;
+  const std::array<Vec3, 4> quad = {Vec3(0, 0, 0), Vec3(1.2, 0.1, 0), Vec3(1.0, 0.9, 0),
+                                    Vec3(-0.1, 1.1, 0)};
+  const std::array<Vec3, 4> tri = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(0, 1, 0)};
+  for (const auto* c : {&quad, &tri}) {
+    for (const Vec3& x : {Vec3(0.4, 0.5, 0.3), Vec3(0.4, 0.5, -0.3), Vec3(2.0, -1.0, 0.7),
+                          Vec3(0.5, -0.2, 0.4), Vec3(5.0, 3.0, -2.0), Vec3(0.3, 0.3, 1e-3)}) {
+      // reference: 64 x 64 sub-panels of 2 x 2 Gauss points
+      const pn::PanelMap map(*c);
+      const double g[2] = {0.21132486540518711775, 0.78867513459481288225};
+      double pot = 0;
+      Vec3 vel = Vec3::Zero();
+      const int m = 256;
+      for (int i = 0; i < m; ++i)
+        for (int j = 0; j < m; ++j)
+          for (double gu : g)
+            for (double gv : g) {
+              const double u = (i + gu) / m, v = (j + gv) / m;
+              const double ds = 0.25 * map.area_vector(u, v).norm() / (m * m);
+              const Vec3 d = x - map.point(u, v);
+              const double r = d.norm();
+              pot += ds / r;
+              vel -= ds / (r * r * r) * d;
+            }
+      const auto e = pn::exact_influence(*c, x);
+      if (x.z() == 1e-3) {
+        // just above the panel: the normal velocity tends to -2 pi (the source sheet's
+        // jump), which the quadrature cannot resolve; the potential it still can
+        EXPECT_NEAR(e.potential, pot, 2e-3 * std::abs(pot)) << x.transpose();
+        EXPECT_NEAR(e.velocity.z(), -2 * std::numbers::pi, 0.03) << x.transpose();
+        continue;
+      }
+      EXPECT_NEAR(e.potential, pot, 1e-9 * std::abs(pot)) << x.transpose();
+      EXPECT_LT((e.velocity - vel).norm(), 1e-9 * vel.norm()) << x.transpose();
+    }
   }
 }
 
