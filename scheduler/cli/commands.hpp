@@ -44,6 +44,23 @@ struct HydroInspectArgs {
 };
 int hydro_inspect_command(const HydroInspectArgs& args);
 
+/// `floatsweep hydro mesh`: a wetted-surface mesh generated from principal dimensions (or
+/// read from a GDF file), its quality and hydrostatics printed, and written as GDF.
+struct HydroMeshArgs {
+  std::vector<double> box;         ///< L B T (m)
+  std::vector<double> cylinder;    ///< R T (m)
+  std::vector<double> hemisphere;  ///< R (m)
+  std::vector<double> ship;        ///< L_pp B T C_b C_m
+  std::string gdf;                 ///< an existing mesh
+  double size_m = 0.0;             ///< target panel size (0: a default from the dimensions)
+  double rho_kg_m3 = 1025.0, g_m_s2 = 9.80665;
+  std::vector<double> cog_m;  ///< centre of gravity (default: the origin)
+  double mass_kg = -1.0;      ///< default: the displaced mass rho V
+  std::string output_path;    ///< .gdf to write (optional)
+  bool json = false;
+};
+int hydro_mesh_command(const HydroMeshArgs& args);
+
 int static_command(const std::string& case_path, bool json);
 int summary_command(const std::string& results_path, bool json);
 int validate_command(const std::string& path);

@@ -58,6 +58,29 @@ int main(int argc, char** argv) {
                           "A case whose bodies use this data set: their masses give the natural "
                           "periods (and the case's rho, g, ULEN are used)");
 
+  cli::HydroMeshArgs mesh;
+  auto* mesh_cmd = hydro_cmd->add_subcommand(
+      "mesh",
+      "A wetted-surface mesh from principal dimensions (or a GDF file): its quality and "
+      "hydrostatics, written as GDF");
+  auto* mesh_shape = mesh_cmd->add_option_group("shape", "one of");
+  mesh_shape->add_option("--box", mesh.box, "L B T (m)")->expected(3);
+  mesh_shape->add_option("--cylinder", mesh.cylinder, "Radius and draft R T (m)")->expected(2);
+  mesh_shape->add_option("--hemisphere", mesh.hemisphere, "Radius R (m)")->expected(1);
+  mesh_shape->add_option("--ship", mesh.ship, "L_pp B T (m) C_b C_m (-)")->expected(5);
+  mesh_shape->add_option("--gdf", mesh.gdf, "An existing WAMIT GDF mesh");
+  mesh_shape->require_option(1);
+  mesh_cmd->add_option("--size", mesh.size_m, "Target panel size (m)")->check(CLI::PositiveNumber);
+  mesh_cmd->add_option("--rho", mesh.rho_kg_m3, "Water density (kg/m^3)")
+      ->check(CLI::PositiveNumber);
+  mesh_cmd->add_option("--g", mesh.g_m_s2, "Gravity (m/s^2)")->check(CLI::PositiveNumber);
+  mesh_cmd->add_option("--cog", mesh.cog_m, "Centre of gravity x y z (m; default 0 0 0)")
+      ->expected(3);
+  mesh_cmd->add_option("--mass", mesh.mass_kg, "Mass (kg; default the displaced mass)")
+      ->check(CLI::PositiveNumber);
+  mesh_cmd->add_option("-o,--output", mesh.output_path, "GDF file to write");
+  mesh_cmd->add_flag("--json", mesh.json, "JSON on stdout");
+
   auto* validate_cmd = app.add_subcommand("validate", "Check a case or campaign file; run nothing");
   validate_cmd->add_option("file", validate_file, "Case or campaign file (YAML)")->required();
 
@@ -108,6 +131,7 @@ int main(int argc, char** argv) {
   }
   if (*validate_cmd) return cli::guarded([&] { return cli::validate_command(validate_file); });
   if (*inspect_cmd) return cli::guarded([&] { return cli::hydro_inspect_command(hydro); });
+  if (*mesh_cmd) return cli::guarded([&] { return cli::hydro_mesh_command(mesh); });
   // Not guarded here: every MPI rank runs it, and only the master reports errors.
   if (*campaign_cmd) return cli::campaign_command(campaign);
   return cli::kBadInput;
