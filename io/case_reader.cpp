@@ -79,6 +79,20 @@ void check_covers(const std::vector<double>& time_s, const core::SourceLocation&
 // What each part of the case needs of the others, once all are read.
 void check_consistency(const model::Case& c) {
   const auto& env = c.environment;
+  // a turntable without a line on it has nothing to hold its yaw
+  for (const auto& b : c.bodies) {
+    if (!b.turret) continue;
+    const bool carried = std::any_of(c.lines.begin(), c.lines.end(), [&](const auto& l) {
+      return (l.end_a.turret && l.end_a.body == b.name) || (l.end_b.turret && l.end_b.body == b.name);
+    });
+    if (carried) continue;
+    core::SourceLocation at = b.turret->where;
+    if (at.file.empty()) at.file = c.source_file;
+    throw core::InputError(at,
+                           "a line ending on this turret ({body: " + b.name +
+                               ", turret: true, point: [x, y, z]})",
+                           "a turret on body " + b.name + " that carries no line");
+  }
   const bool any_hydro = std::any_of(c.bodies.begin(), c.bodies.end(),
                                      [](const auto& b) { return !b.hydro.set.empty(); });
   if (env.waves.spectrum != model::WaveSpectrum::none && !any_hydro && c.lines.empty()) {

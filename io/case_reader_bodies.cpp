@@ -27,7 +27,8 @@ const std::vector<std::string> kBodyKeys = {"name",
                                             "fixed_dofs",
                                             "added_mass",
                                             "stiffness",
-                                            "loads"};
+                                            "loads",
+                                            "turret"};
 
 std::vector<std::string> hydro_names(const model::Case& c) {
   std::vector<std::string> out;
@@ -213,6 +214,23 @@ model::AppliedLoad read_load(const YamlNode& item, const std::string& base_dir) 
   return load;
 }
 
+// turret: {point, inertia_zz, bearing: {damping, friction_moment}} (docs/input-reference.md)
+model::Turret read_turret(const YamlNode& t) {
+  t.expect_map("a turret {point: [x, y, z], inertia_zz, bearing: {damping, friction_moment}}");
+  t.check_keys({"point", "inertia_zz", "bearing"});
+  model::Turret turret;
+  turret.where = t.where();
+  turret.point_m = t.required_vec3("point", "m, body axes: the turret's centre");
+  turret.inertia_zz_kg_m2 = t.non_negative_or("inertia_zz", 0.0, "kg m^2");
+  if (auto b = t.find("bearing")) {
+    b->expect_map("a bearing {damping, friction_moment}");
+    b->check_keys({"damping", "friction_moment"});
+    turret.damping_n_m_s_rad = b->non_negative_or("damping", 0.0, "N m s/rad");
+    turret.friction_moment_n_m = b->non_negative_or("friction_moment", 0.0, "N m");
+  }
+  return turret;
+}
+
 model::Body read_body(const YamlNode& item, const model::Case& c, const std::string& base_dir,
                       std::vector<std::string>& names) {
   item.expect_map("a body {name, mass, ...}");
@@ -276,6 +294,7 @@ model::Body read_body(const YamlNode& item, const model::Case& c, const std::str
   if (auto l = item.find("loads"))
     for (const auto& load : l->items("a list of loads ({constant: ...}, ...)"))
       b.loads.push_back(read_load(load, base_dir));
+  if (auto t = item.find("turret")) b.turret = read_turret(*t);
   return b;
 }
 

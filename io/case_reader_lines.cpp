@@ -64,7 +64,8 @@ void read_prescribed(const YamlNode& p, model::LineEnd& end, const model::Case& 
 model::LineEnd read_line_end(const YamlNode& e, const model::Case& c, const std::string& base_dir) {
   e.expect_map(
       "a line end: {anchor: [x, y, z]}, {body: NAME, point: [x, y, z]} or {prescribed: ...}");
-  e.check_keys({"anchor", "body", "point", "prescribed", "rotational_stiffness", "direction"});
+  e.check_keys(
+      {"anchor", "body", "point", "turret", "prescribed", "rotational_stiffness", "direction"});
   model::LineEnd end;
   end.where = e.where();
   if (auto k = e.find("rotational_stiffness")) {
@@ -97,8 +98,19 @@ model::LineEnd read_line_end(const YamlNode& e, const model::Case& c, const std:
   } else if (kind == "body") {
     end.kind = model::LineEndKind::body;
     end.body = require_name(e.at("body"), body_names(c), "body");
-    end.point_m = e.required_vec3("point", "m, body axes from the reference point");
+    end.turret = e.bool_or("turret", false);
+    if (end.turret) {
+      const auto& body = *std::find_if(c.bodies.begin(), c.bodies.end(),
+                                       [&](const auto& b) { return b.name == end.body; });
+      if (!body.turret)
+        e.at("turret").fail("a body with a turret (its key turret: {point, ...})",
+                            "body " + end.body + ", which has no turret");
+      end.point_m = e.required_vec3("point", "m, turntable axes from the turret's centre");
+    } else {
+      end.point_m = e.required_vec3("point", "m, body axes from the reference point");
+    }
   } else {
+    if (auto t = e.find("turret")) t->fail("a turret end on a body ({body: NAME, turret: true})");
     e.forbid("point", "beside 'prescribed' (its point goes inside it)");
     read_prescribed(e.at("prescribed"), end, c, base_dir);
   }

@@ -5,6 +5,7 @@ namespace floatsweep::engine::analysis {
 Recorder::Recorder(const build::System& sys)
     : sys_(sys),
       motion_(sys.bodies().size()),
+      turret_(sys.turrets().size()),
       tension_(sys.springs().size()),
       line_a_(sys.lines().size()),
       line_b_(sys.lines().size()),
@@ -19,6 +20,12 @@ void Recorder::record(double t_s, const core::VecX& q, const core::VecX& v) {
   for (std::size_t b = 0; b < sys_.bodies().size(); ++b) {
     const int off = sys_.bodies()[b]->offset();
     for (int k = 0; k < 6; ++k) motion_[b].push_back(q(off + k));
+  }
+  for (std::size_t t = 0; t < sys_.turrets().size(); ++t) {
+    const auto* turret = sys_.turrets()[t];
+    const double yaw = q(turret->turret_offset());
+    turret_[t].insert(turret_[t].end(), {yaw, yaw - q(turret->hull_offset() + 5),
+                                         turret->bearing_moment(v)});
   }
   for (std::size_t s = 0; s < sys_.springs().size(); ++s) {
     tension_[s].push_back(sys_.springs()[s]->tension(q, v));
@@ -47,6 +54,14 @@ std::vector<core::Dataset> Recorder::datasets() const {
     d.column_names = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
     d.column_units = {"m", "m", "m", "rad", "rad", "rad"};
     d.values = motion_[b];
+    out.push_back(std::move(d));
+  }
+  for (std::size_t t = 0; t < sys_.turrets().size(); ++t) {
+    core::Dataset d;
+    d.path = "bodies/" + sys_.turrets()[t]->name() + "/turret";
+    d.column_names = {"yaw", "bearing_angle", "bearing_moment"};
+    d.column_units = {"rad", "rad", "N m"};
+    d.values = turret_[t];
     out.push_back(std::move(d));
   }
   for (std::size_t l = 0; l < sys_.lines().size(); ++l) {

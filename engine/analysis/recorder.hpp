@@ -1,7 +1,7 @@
 #pragma once
 // Records the output channels of a run at the output interval: each body's motion
-// (x y z in m, roll pitch yaw in rad), each line's end tensions lambda |r'| (N) and each
-// connection's tension (N).
+// (x y z in m, roll pitch yaw in rad), each turret's turntable yaw and bearing (rad, N m),
+// each line's end tensions lambda |r'| (N) and each connection's tension (N).
 
 #include <optional>
 #include <vector>
@@ -21,14 +21,16 @@ class Recorder {
   std::size_t samples() const { return time_s_.size(); }
   const std::vector<double>& time_s() const { return time_s_; }
 
-  /// The datasets of the contract's layout (bodies/<b>/motion, lines/<l>/tension_a and
-  /// tension_b, connections/<c>/tension).
+  /// The datasets of the contract's layout (bodies/<b>/motion, bodies/<b>/turret,
+  /// lines/<l>/tension_a and tension_b, connections/<c>/tension).
   std::vector<core::Dataset> datasets() const;
 
  private:
   const build::System& sys_;
   std::vector<double> time_s_;
   std::vector<std::vector<double>> motion_;           ///< per body, nt x 6 row-major
+  /// per turret, nt x 3: turntable yaw (rad), bearing angle (rad), bearing moment (N m)
+  std::vector<std::vector<double>> turret_;
   std::vector<std::vector<double>> tension_;          ///< per spring, nt
   std::vector<std::vector<double>> line_a_, line_b_;  ///< per line, nt: end tensions
   /// per line, nt: the rotational end springs' moments (empty for an end without one), N m

@@ -19,6 +19,7 @@ const model::LineType& line_type(const model::Case& c, const std::string& name) 
 }  // namespace
 
 void add_line(const model::Case& c, const model::Line& line, const BodyOffsets& offset_of,
+              const TurretOffsets& turret_of,
               const std::shared_ptr<const environment::WaveField>& water, System& sys) {
   const auto& env = c.environment;
   std::vector<lines::LineSegmentSpec> segments;
@@ -47,7 +48,18 @@ void add_line(const model::Case& c, const model::Line& line, const BodyOffsets& 
     if (e.kind == model::LineEndKind::body) {
       t.body_offset = offset_of.at(e.body);
       t.body_q0 = sys.initial_q().segment<6>(*t.body_offset);
-      start = bodies::point_position(bodies::make_pose(t.body_q0), e.point_m);
+      core::Vec3 p = e.point_m;
+      if (e.turret) {
+        // io/case_reader_lines.cpp refuses a turret end on a body without a turret
+        const auto body = std::find_if(c.bodies.begin(), c.bodies.end(),
+                                       [&](const auto& b) { return b.name == e.body; });
+        if (body == c.bodies.end() || !body->turret || !turret_of.count(e.body))
+          throw std::invalid_argument("build_system: body " + e.body + " has no turret");
+        t.turret_offset = turret_of.at(e.body);
+        t.turret_point_m = body->turret->point_m;
+        p += t.turret_point_m;  // the bearing angle is zero at the start
+      }
+      start = bodies::point_position(bodies::make_pose(t.body_q0), p);
     }
     return t;
   };

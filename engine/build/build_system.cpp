@@ -25,6 +25,20 @@ System build_system(const model::Case& c, const hydro::HydroLibrary& hydro) {
     bodies.push_back(body.get());
     sys.add(std::move(body));
   }
+  // the turntables' yaws: body-block coordinates after every body's six, each starting at its
+  // hull's yaw (the bearing angle zero)
+  detail::TurretOffsets turret_of;
+  for (const auto& b : c.bodies) {
+    if (!b.turret) continue;
+    const int offset = sys.size();
+    turret_of[b.name] = offset;
+    sys.add_unknown("body " + b.name + " turret yaw", b.position(5), false);
+    bodies::BearingProperties p;
+    p.inertia_zz_kg_m2 = b.turret->inertia_zz_kg_m2;
+    p.damping_n_m_s_rad = b.turret->damping_n_m_s_rad;
+    p.friction_moment_n_m = b.turret->friction_moment_n_m;
+    sys.add(std::make_unique<bodies::TurretComponent>(b.name, offset_of.at(b.name), offset, p));
+  }
   detail::add_hydro(c, hydro, offset_of, bodies, sys);
   for (const auto& b : c.bodies) {
     const bool wind = b.wind.model != model::HullLoadModel::none &&
@@ -60,7 +74,7 @@ System build_system(const model::Case& c, const hydro::HydroLibrary& hydro) {
             ? environment::make_wave_field(c.environment)
             : environment::WaveField());
   }
-  for (const auto& line : c.lines) detail::add_line(c, line, offset_of, water, sys);
+  for (const auto& line : c.lines) detail::add_line(c, line, offset_of, turret_of, water, sys);
   sys.finish();
   return sys;
 }

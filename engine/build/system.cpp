@@ -56,6 +56,11 @@ void System::add(std::unique_ptr<lines::LineComponent> c) {
   components_.push_back(std::move(c));
 }
 
+void System::add(std::unique_ptr<bodies::TurretComponent> c) {
+  turrets_.push_back(c.get());
+  components_.push_back(std::move(c));
+}
+
 void System::finish() {
   magnitude_ = q0_.cwiseAbs().cwiseMax(1.0);
   for (const auto* l : lines_) {

@@ -1,7 +1,8 @@
 #pragma once
 // The assembled model: its unknowns, which are fixed, and the components that add forces to
 // them (system/component.hpp). Built once from the Model by build_system(). Unknowns: 6 per
-// body (bodies in case order), then each line's element unknowns (lines in case order; see
+// body (bodies in case order), then one per turret (its turntable's yaw, bodies/mount.hpp;
+// in the bodies' order), then each line's element unknowns (lines in case order; see
 // lines/line_component.hpp for their ordering and the scaling of the lambda unknowns).
 
 #include <memory>
@@ -9,6 +10,7 @@
 #include <vector>
 
 #include "engine/bodies/body_component.hpp"
+#include "engine/bodies/turret_component.hpp"
 #include "engine/connections/spring.hpp"
 #include "engine/lines/line_component.hpp"
 #include "engine/solve/arrow_matrix.hpp"
@@ -30,9 +32,11 @@ class System {
   /// compared with to call it round-off (a line end's small offset carries the round-off of
   /// its whole position).
   const core::VecX& magnitudes() const { return magnitude_; }
-  /// The arrow layout of the Newton matrix: body coordinates (6 per body, body b from 6 b),
-  /// then one band per line.
-  int body_size() const { return 6 * static_cast<int>(bodies_.size()); }
+  /// The arrow layout of the Newton matrix: body coordinates (6 per body, body b from 6 b,
+  /// then the turrets' yaws), then one band per line.
+  int body_size() const {
+    return 6 * static_cast<int>(bodies_.size()) + static_cast<int>(turrets_.size());
+  }
   std::vector<solve::ArrowBlockShape> block_shapes() const;
   /// An empty assembly of this system's shape.
   system::Assembly make_assembly() const { return system::Assembly(body_size(), block_shapes()); }
@@ -47,6 +51,7 @@ class System {
   const std::vector<const bodies::BodyComponent*>& bodies() const { return bodies_; }
   const std::vector<const connections::Spring*>& springs() const { return springs_; }
   const std::vector<const lines::LineComponent*>& lines() const { return lines_; }
+  const std::vector<const bodies::TurretComponent*>& turrets() const { return turrets_; }
 
   // Building (build_system.cpp): unknowns and components are appended in order.
 
@@ -57,6 +62,7 @@ class System {
   void add(std::unique_ptr<bodies::BodyComponent> c);
   void add(std::unique_ptr<connections::Spring> c);
   void add(std::unique_ptr<lines::LineComponent> c);
+  void add(std::unique_ptr<bodies::TurretComponent> c);
   /// Sets every magnitude() once all unknowns are in.
   void finish();
 
@@ -69,6 +75,7 @@ class System {
   std::vector<const bodies::BodyComponent*> bodies_;
   std::vector<const connections::Spring*> springs_;
   std::vector<const lines::LineComponent*> lines_;
+  std::vector<const bodies::TurretComponent*> turrets_;
 };
 
 }  // namespace floatsweep::engine::build

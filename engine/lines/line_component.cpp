@@ -168,14 +168,18 @@ LineComponent::Target LineComponent::target(const LineEndTarget& e, const core::
       if (!statics) t.r += ramp * prescribed_offset(e.motion, t_s);
       break;
     case model::LineEndKind::body: {
-      const bodies::Pose pose = bodies::make_pose(q.segment<6>(*e.body_offset));
+      t.pose = bodies::make_mount_pose(e.mount(), q);
+      const core::Mat3& rot = t.pose.hull.rot.R;
       // (x - x0) + (R - R0) p: r_ref is x0 + R0 p (to its rounding), and each difference is
       // formed before it meets the other terms, so that a body at rest gives exactly zero
       // and a small motion carries the round-off of the motion, not of |x| or |p| (times
-      // the end stiffness, 1e3 EA / L_e, that round-off is the residual's floor)
+      // the end stiffness, 1e3 EA / L_e, that round-off is the residual's floor). On a
+      // turntable p is c + Rz(theta) p_t, at rest c + p_t (theta = 0).
       const core::Mat3& r0 = &e == &end_a_ ? rest_rotation_a_ : rest_rotation_b_;
-      t.r = (q.segment<3>(*e.body_offset) - e.body_q0.head<3>()) + (pose.rot.R - r0) * e.point_m;
-      t.g = bodies::point_jacobian(pose, e.point_m);
+      const core::Vec3 p0 = t.pose.turret ? core::Vec3(e.turret_point_m + e.point_m) : e.point_m;
+      t.r = (q.segment<3>(*e.body_offset) - e.body_q0.head<3>()) + (rot - r0) * p0;
+      if (t.pose.turret) t.r += rot * ((t.pose.rz - core::Mat3::Identity()) * e.point_m);
+      t.g = bodies::mount_jacobian(t.pose, e.point_m);
       t.on_body = true;
       break;
     }
@@ -199,27 +203,43 @@ void LineComponent::assemble_end(const LineEndTarget& e, const core::Vec3& r_ref
     // (bodies::point_force_yardstick), and by the line's reference tension as well, as the
     // line's own rows are: the end spring carries nothing at the catenary start, where its
     // node sits on the point, and a body row that only the line acts on needs a yardstick.
-    out.residual.segment<6>(*e.body_offset) -= t.g.transpose() * f;
-    out.scale.segment<6>(*e.body_offset) +=
-        bodies::point_force_yardstick(e.point_m, f) +
-        bodies::point_force_yardstick(e.point_m, core::Vec3(t_ref_, 0.0, 0.0));
+    const bodies::Mount m = e.mount();
+    const Eigen::Matrix<double, 7, 1> gf = t.g.transpose() * f;
+    const Eigen::Matrix<double, 7, 1> yard =
+        bodies::mount_force_yardstick(t.pose, e.point_m, f) +
+        bodies::mount_force_yardstick(t.pose, e.point_m, core::Vec3(t_ref_, 0.0, 0.0));
+    for (int c = 0; c < m.columns(); ++c) {
+      out.residual(m.column(c)) -= gf(c);
+      out.scale(m.column(c)) += yard(c);
+    }
   }
   const auto k_blk = static_cast<std::size_t>(block_index(out));
   if (out.block_tangent(k_blk)) {
     solve::ArrowBlock& blk = out.K.blocks[k_blk];
     for (int i = 0; i < 3; ++i) blk.band(local(i), local(i)) += k;
     if (t.on_body) {
+      const bodies::Mount m = e.mount();
       for (int i = 0; i < 3; ++i) {
-        blk.lower_coupling.block<1, 6>(local(i), *e.body_offset) -= k * t.g.row(i);
-        blk.upper_coupling.block<6, 1>(*e.body_offset, local(i)) -= k * t.g.row(i).transpose();
+        for (int c = 0; c < m.columns(); ++c) {
+          blk.lower_coupling(local(i), m.column(c)) -= k * t.g(i, c);
+          blk.upper_coupling(m.column(c), local(i)) -= k * t.g(i, c);
+        }
       }
     }
   }
   if (!t.on_body || !out.body_tangent()) return;
-  const int b = *e.body_offset;
-  const bodies::Pose pose = bodies::make_pose(s.q.segment<6>(b));
-  out.K.body.block<6, 6>(b, b) +=
-      k * t.g.transpose() * t.g - bodies::point_hessian(pose, e.point_m, f);
+  add_mount_block(e.mount(), k * t.g.transpose() * t.g - bodies::mount_hessian(t.pose, e.point_m, f),
+                  out);
+}
+
+void LineComponent::add_mount_block(const bodies::Mount& m, const bodies::MountHessian& h,
+                                    system::Assembly& out) {
+  if (!m.turret_offset) {
+    out.K.body.block<6, 6>(m.body_offset, m.body_offset) += h.topLeftCorner<6, 6>();
+    return;
+  }
+  for (int i = 0; i < 7; ++i)
+    for (int j = 0; j < 7; ++j) out.K.body(m.column(i), m.column(j)) += h(i, j);
 }
 
 int LineComponent::block_index(const system::Assembly& out) const {
@@ -346,13 +366,13 @@ void LineComponent::assemble_end_rotation(const LineEndTarget& e, int node, cons
   const double len = std::max(r1.norm(), 1e-12);
   const core::Vec3 tau = r1 / len;
   core::Vec3 d = e.direction;
-  core::Mat36 jd = core::Mat36::Zero();  // d(R d_b)/dq of a body end
-  std::optional<bodies::Pose> pose;
+  bodies::MountJacobian jd = bodies::MountJacobian::Zero();  // d(R d_b)/dq of a body end
+  std::optional<bodies::MountPose> pose;
   if (e.kind == model::LineEndKind::body) {
-    pose = bodies::make_pose(s.q.segment<6>(*e.body_offset));
-    d = pose->rot.R * e.direction;
-    jd = bodies::point_jacobian(*pose, e.direction);
-    jd.leftCols<3>().setZero();  // a direction does not move with the body's translation
+    pose = bodies::make_mount_pose(e.mount(), s.q);
+    d = pose->hull.rot.R * (pose->rz * e.direction);
+    // a direction does not move with the body's translation
+    jd = bodies::mount_jacobian(*pose, e.direction, false);
   }
   const core::Mat3 p = core::Mat3::Identity() - tau * tau.transpose();
   const core::Vec3 g = -(kr / len) * (p * d);  // dE/dr'
@@ -363,8 +383,12 @@ void LineComponent::assemble_end_rotation(const LineEndTarget& e, int node, cons
   }
   if (pose) {
     // each angle's term of -J_d^T f is at most |f| (|d| = 1)
-    out.residual.segment<6>(*e.body_offset) -= jd.transpose() * f;
-    out.scale.segment<6>(*e.body_offset) += bodies::moment_yardstick(f);
+    const bodies::Mount m = e.mount();
+    const Eigen::Matrix<double, 7, 1> gf = jd.transpose() * f;
+    for (int c = 3; c < m.columns(); ++c) {
+      out.residual(m.column(c)) -= gf(c);
+      out.scale(m.column(c)) += f.norm();
+    }
   }
   const auto k_blk = static_cast<std::size_t>(block_index(out));
   if (out.block_tangent(k_blk)) {
@@ -374,17 +398,20 @@ void LineComponent::assemble_end_rotation(const LineEndTarget& e, int node, cons
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j) blk.band(local(i), local(j)) += k_tt(i, j);
     if (pose) {
-      const core::Mat36 k_tb = -(kr / len) * p * jd;  // d g / d q_body
+      const bodies::MountJacobian k_tb = -(kr / len) * p * jd;  // d g / d q_body
+      const bodies::Mount m = e.mount();
       for (int i = 0; i < 3; ++i) {
-        blk.lower_coupling.block<1, 6>(local(i), *e.body_offset) += k_tb.row(i);
-        blk.upper_coupling.block<6, 1>(*e.body_offset, local(i)) += k_tb.row(i).transpose();
+        for (int c = 0; c < m.columns(); ++c) {
+          blk.lower_coupling(local(i), m.column(c)) += k_tb(i, c);
+          blk.upper_coupling(m.column(c), local(i)) += k_tb(i, c);
+        }
       }
     }
   }
   if (!pose || !out.body_tangent()) return;
-  const int b = *e.body_offset;
-  out.K.body.block<6, 6>(b, b) +=
-      kr * jd.transpose() * jd - bodies::point_hessian(*pose, e.direction, f);
+  add_mount_block(e.mount(),
+                  kr * jd.transpose() * jd - bodies::mount_hessian(*pose, e.direction, f, false),
+                  out);
 }
 
 void LineComponent::set_node_loads(std::vector<NodeLoad> loads) {
@@ -461,8 +488,10 @@ void LineComponent::for_end_rows(F f) const {
   for (const auto* e : {&end_a_, &end_b_}) {
     const int node = e == &end_a_ ? 0 : elements();
     for (int i = 0; i < 3; ++i) f(offset_ + Layout::position(node, i));
-    if (e->body_offset)
-      for (int i = 0; i < 6; ++i) f(*e->body_offset + i);
+    if (e->body_offset) {
+      const bodies::Mount m = e->mount();
+      for (int c = 0; c < m.columns(); ++c) f(m.column(c));
+    }
   }
 }
 
@@ -587,7 +616,8 @@ std::optional<double> LineComponent::end_moment(const LineEndTarget& e, int node
 
   core::Vec3 d = e.direction;
   if (e.kind == model::LineEndKind::body) {
-    d = bodies::make_pose(q.segment<6>(*e.body_offset)).rot.R * e.direction;  // as assembled
+    const bodies::MountPose mp = bodies::make_mount_pose(e.mount(), q);  // as assembled
+    d = mp.hull.rot.R * (mp.rz * e.direction);
   }
   return kr * r1.normalized().cross(d).norm();
 }

@@ -20,7 +20,7 @@
 // F / k ~ 1e-4 m off its point). Targets: an anchor's point; a prescribed
 // end's rest point plus ramp * motion(t) in dynamics (the rest point in statics); a body
 // point r_p = x_b + R p, whose spring force k (r_node - r_p) acts on the body (exact tangents
-// through bodies::point_jacobian / point_hessian).
+// through bodies/mount.hpp; on a turret's turntable p turns with the turntable's yaw too).
 //
 // A rotational end spring (risers with bending stiffness) acts on the end node's tangent
 // unknowns r' with the energy E = k_r |tau - d|^2 / 2, tau = r' / |r'|, d the clamped
@@ -34,6 +34,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/bodies/mount.hpp"
 #include "engine/environment/current_profile.hpp"
 #include "engine/environment/wave_kinematics.hpp"
 #include "engine/environment/wave_points.hpp"
@@ -69,6 +70,12 @@ struct LineEndTarget {
   /// rotational spring on the end's tangent (model::LineEnd): N m/rad, 0 = pinned
   double rotational_stiffness_n_m_rad = 0.0;
   core::Vec3 direction = core::Vec3::UnitX();  ///< unit; body axes for a body end
+  /// On the body's turntable (bodies/mount.hpp): the turntable's yaw coordinate; point_m
+  /// and direction are then in turntable axes, point_m from the turret point.
+  std::optional<int> turret_offset;
+  core::Vec3 turret_point_m = core::Vec3::Zero();  ///< the turret point, body axes
+  /// The coordinates a body end reads (requires body_offset).
+  bodies::Mount mount() const { return {*body_offset, turret_offset, turret_point_m}; }
 };
 
 class LineComponent : public system::Component {
@@ -148,8 +155,9 @@ class LineComponent : public system::Component {
 
  private:
   struct Target {
-    core::Vec3 r;   ///< position relative to the end's r_ref, m
-    core::Mat36 g;  ///< d r / d q_body (bodies only)
+    core::Vec3 r;             ///< position relative to the end's r_ref, m
+    bodies::MountJacobian g;  ///< d r / d q_mount (bodies only; bodies/mount.hpp)
+    bodies::MountPose pose;   ///< the mount's pose (bodies only)
     bool on_body = false;
   };
   Target target(const LineEndTarget& e, const core::Vec3& r_ref, const core::VecX& q, double t_s,
@@ -164,6 +172,9 @@ class LineComponent : public system::Component {
   void element_state(const system::State& s, int e, ElementState& st) const;
   void assemble_end(const LineEndTarget& e, const core::Vec3& r_ref, int node, double k,
                     const system::State& s, system::Assembly& out) const;
+  /// Adds h (over the mount's 6 or 7 coordinates) to the bodies' block of K.
+  static void add_mount_block(const bodies::Mount& m, const bodies::MountHessian& h,
+                              system::Assembly& out);
   /// The rotational end spring of e at node `node`, if it has one.
   void assemble_end_rotation(const LineEndTarget& e, int node, const system::State& s,
                              system::Assembly& out) const;

@@ -144,6 +144,17 @@ struct HydroRef {
   int body = 1;     ///< 1-based body index within the set
 };
 
+/// A turret (docs/theory.md section 5b): a turntable that carries the lines ending on it
+/// (LineEnd::turret) and turns about the hull's vertical axis through `point_m` on a bearing;
+/// its yaw is an unknown of its own, everything else is rigid with the hull.
+struct Turret {
+  core::Vec3 point_m = core::Vec3::Zero();  ///< the turret's centre, body axes (m)
+  double inertia_zz_kg_m2 = 0.0;  ///< the turntable's yaw inertia about its axis, kg m^2, >= 0
+  double damping_n_m_s_rad = 0.0;    ///< the bearing's linear damping, N m s/rad, >= 0
+  double friction_moment_n_m = 0.0;  ///< the bearing's Coulomb friction moment, N m, >= 0
+  core::SourceLocation where;
+};
+
 struct Body {
   std::string name;
   HydroRef hydro;
@@ -162,6 +173,7 @@ struct Body {
   Mat6 added_mass = Mat6::Zero();    ///< constant, body axes, about the reference point
   Mat6 stiffness = Mat6::Zero();     ///< extra linear stiffness on the generalised coordinates
   std::vector<AppliedLoad> loads;
+  std::optional<Turret> turret;
   core::SourceLocation where;
 };
 
@@ -196,6 +208,8 @@ struct LineEnd {
   LineEndKind kind = LineEndKind::anchor;
   core::Vec3 point_m = core::Vec3::Zero();  ///< anchor/prescribed: global; body: body axes
   std::string body;
+  /// On the body's turntable: point_m (and direction) in turntable axes from the turret point.
+  bool turret = false;
   // prescribed motion: harmonic (amplitude, period, phase) or a time series of offsets
   bool prescribed_harmonic = false;
   core::Vec3 amplitude_m = core::Vec3::Zero();
