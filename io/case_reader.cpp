@@ -83,15 +83,15 @@ void check_consistency(const model::Case& c) {
   for (const auto& b : c.bodies) {
     if (!b.turret) continue;
     const bool carried = std::any_of(c.lines.begin(), c.lines.end(), [&](const auto& l) {
-      return (l.end_a.turret && l.end_a.body == b.name) || (l.end_b.turret && l.end_b.body == b.name);
+      return (l.end_a.turret && l.end_a.body == b.name) ||
+             (l.end_b.turret && l.end_b.body == b.name);
     });
     if (carried) continue;
     core::SourceLocation at = b.turret->where;
     if (at.file.empty()) at.file = c.source_file;
-    throw core::InputError(at,
-                           "a line ending on this turret ({body: " + b.name +
-                               ", turret: true, point: [x, y, z]})",
-                           "a turret on body " + b.name + " that carries no line");
+    throw core::InputError(
+        at, "a line ending on this turret ({body: " + b.name + ", turret: true, point: [x, y, z]})",
+        "a turret on body " + b.name + " that carries no line");
   }
   const bool any_hydro = std::any_of(c.bodies.begin(), c.bodies.end(),
                                      [](const auto& b) { return !b.hydro.set.empty(); });

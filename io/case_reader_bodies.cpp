@@ -223,10 +223,11 @@ model::Turret read_turret(const YamlNode& t) {
   turret.point_m = t.required_vec3("point", "m, body axes: the turret's centre");
   turret.inertia_zz_kg_m2 = t.non_negative_or("inertia_zz", 0.0, "kg m^2");
   if (auto b = t.find("bearing")) {
-    b->expect_map("a bearing {damping, friction_moment}");
-    b->check_keys({"damping", "friction_moment"});
+    b->expect_map("a bearing {damping, friction_moment, slip_rate}");
+    b->check_keys({"damping", "friction_moment", "slip_rate"});
     turret.damping_n_m_s_rad = b->non_negative_or("damping", 0.0, "N m s/rad");
     turret.friction_moment_n_m = b->non_negative_or("friction_moment", 0.0, "N m");
+    turret.slip_rate_rad_s = b->optional_positive("slip_rate", "rad/s");
   }
   return turret;
 }

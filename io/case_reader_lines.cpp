@@ -81,6 +81,8 @@ model::LineEnd read_line_end(const YamlNode& e, const model::Case& c, const std:
     e.forbid("direction", "without rotational_stiffness (a pinned end has no direction)");
   }
   const std::string kind = e.exactly_one_of({"anchor", "body", "prescribed"}, "the kind of end");
+  if (auto t = e.find("turret"); t && kind != "body")
+    t->fail("a turret end on a body ({body: NAME, turret: true, point: [x, y, z]})");
   if (kind == "anchor") {
     e.forbid("point", "with an anchor (the anchor is the point)");
     end.kind = model::LineEndKind::anchor;
@@ -110,7 +112,6 @@ model::LineEnd read_line_end(const YamlNode& e, const model::Case& c, const std:
       end.point_m = e.required_vec3("point", "m, body axes from the reference point");
     }
   } else {
-    if (auto t = e.find("turret")) t->fail("a turret end on a body ({body: NAME, turret: true})");
     e.forbid("point", "beside 'prescribed' (its point goes inside it)");
     read_prescribed(e.at("prescribed"), end, c, base_dir);
   }

@@ -24,8 +24,8 @@ void Recorder::record(double t_s, const core::VecX& q, const core::VecX& v) {
   for (std::size_t t = 0; t < sys_.turrets().size(); ++t) {
     const auto* turret = sys_.turrets()[t];
     const double yaw = q(turret->turret_offset());
-    turret_[t].insert(turret_[t].end(), {yaw, yaw - q(turret->hull_offset() + 5),
-                                         turret->bearing_moment(v)});
+    turret_[t].insert(turret_[t].end(),
+                      {yaw, yaw - q(turret->hull_offset() + 5), turret->bearing_moment(v)});
   }
   for (std::size_t s = 0; s < sys_.springs().size(); ++s) {
     tension_[s].push_back(sys_.springs()[s]->tension(q, v));

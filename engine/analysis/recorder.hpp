@@ -28,7 +28,7 @@ class Recorder {
  private:
   const build::System& sys_;
   std::vector<double> time_s_;
-  std::vector<std::vector<double>> motion_;           ///< per body, nt x 6 row-major
+  std::vector<std::vector<double>> motion_;  ///< per body, nt x 6 row-major
   /// per turret, nt x 3: turntable yaw (rad), bearing angle (rad), bearing moment (N m)
   std::vector<std::vector<double>> turret_;
   std::vector<std::vector<double>> tension_;          ///< per spring, nt

@@ -60,8 +60,8 @@ MountHessian mount_hessian(const MountPose& mp, const core::Vec3& p, const core:
   for (int k = 0; k < 3; ++k) fdu[k] = f.dot(rot.dR[k] * u);
   for (int k = 0; k < 4; ++k) {
     for (int l = 0; l < 4; ++l) {
-      h(3 + k, 3 + l) += fdu[k] * kThetaRate[l] + fdu[l] * kThetaRate[k] +
-                         fw * kThetaRate[k] * kThetaRate[l];
+      h(3 + k, 3 + l) +=
+          fdu[k] * kThetaRate[l] + fdu[l] * kThetaRate[k] + fw * kThetaRate[k] * kThetaRate[l];
     }
   }
   return h;

@@ -19,14 +19,17 @@
 namespace floatsweep::engine::bodies {
 
 /// Relative rate below which the bearing's friction is regularised (viscous), rad/s: a
-/// hundredth of the ~1e-2 rad/s of a hull weathervaning in a slowly varying storm, so that
-/// the friction moment is reached at slow turning.
-inline constexpr double kBearingSlipRate_rad_s = 1e-4;
+/// tenth of the ~1e-2 rad/s of a hull weathervaning in a slowly varying storm (99.5 % of the
+/// friction moment at 1e-2 rad/s). A sharper law starves Newton: at 1e-4 rad/s a light
+/// turntable's row is a near step in its rate, and Newton from the predictor overshoots it
+/// (docs/validation.md, turret); `bearing.slip_rate` sets another.
+inline constexpr double kBearingSlipRate_rad_s = 1e-3;
 
 struct BearingProperties {
   double inertia_zz_kg_m2 = 0.0;     ///< I_t, >= 0 (0: the turntable's row is algebraic)
   double damping_n_m_s_rad = 0.0;    ///< c, >= 0
   double friction_moment_n_m = 0.0;  ///< M_f, >= 0
+  double slip_rate_rad_s = kBearingSlipRate_rad_s;  ///< w_e, > 0
 };
 
 class TurretComponent : public system::Component {

@@ -8,8 +8,7 @@ namespace floatsweep::engine::build {
 
 System build_system(const model::Case& c, const hydro::HydroLibrary& hydro) {
   System sys;
-  const double duration =
-      model::has_time(c.analysis) ? c.analysis.duration_s : 0.0;
+  const double duration = model::has_time(c.analysis) ? c.analysis.duration_s : 0.0;
   detail::BodyOffsets offset_of;
   std::vector<bodies::BodyComponent*> bodies;
   for (std::size_t i = 0; i < c.bodies.size(); ++i) {
@@ -37,6 +36,7 @@ System build_system(const model::Case& c, const hydro::HydroLibrary& hydro) {
     p.inertia_zz_kg_m2 = b.turret->inertia_zz_kg_m2;
     p.damping_n_m_s_rad = b.turret->damping_n_m_s_rad;
     p.friction_moment_n_m = b.turret->friction_moment_n_m;
+    if (b.turret->slip_rate_rad_s) p.slip_rate_rad_s = *b.turret->slip_rate_rad_s;
     sys.add(std::make_unique<bodies::TurretComponent>(b.name, offset_of.at(b.name), offset, p));
   }
   detail::add_hydro(c, hydro, offset_of, bodies, sys);

@@ -228,8 +228,8 @@ void LineComponent::assemble_end(const LineEndTarget& e, const core::Vec3& r_ref
     }
   }
   if (!t.on_body || !out.body_tangent()) return;
-  add_mount_block(e.mount(), k * t.g.transpose() * t.g - bodies::mount_hessian(t.pose, e.point_m, f),
-                  out);
+  add_mount_block(e.mount(),
+                  k * t.g.transpose() * t.g - bodies::mount_hessian(t.pose, e.point_m, f), out);
 }
 
 void LineComponent::add_mount_block(const bodies::Mount& m, const bodies::MountHessian& h,

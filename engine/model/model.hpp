@@ -149,9 +149,12 @@ struct HydroRef {
 /// its yaw is an unknown of its own, everything else is rigid with the hull.
 struct Turret {
   core::Vec3 point_m = core::Vec3::Zero();  ///< the turret's centre, body axes (m)
-  double inertia_zz_kg_m2 = 0.0;  ///< the turntable's yaw inertia about its axis, kg m^2, >= 0
+  double inertia_zz_kg_m2 = 0.0;     ///< the turntable's yaw inertia about its axis, kg m^2, >= 0
   double damping_n_m_s_rad = 0.0;    ///< the bearing's linear damping, N m s/rad, >= 0
   double friction_moment_n_m = 0.0;  ///< the bearing's Coulomb friction moment, N m, >= 0
+  /// the relative rate below which the friction is regularised (viscous), rad/s, > 0; unset:
+  /// bodies::kBearingSlipRate_rad_s
+  std::optional<double> slip_rate_rad_s;
   core::SourceLocation where;
 };
 
