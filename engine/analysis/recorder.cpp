@@ -59,7 +59,7 @@ std::vector<core::Dataset> Recorder::datasets() const {
   for (std::size_t t = 0; t < sys_.turrets().size(); ++t) {
     core::Dataset d;
     d.path = "bodies/" + sys_.turrets()[t]->name() + "/turret";
-    d.column_names = {"yaw", "bearing_angle", "bearing_moment"};
+    d.column_names = {"turret_yaw", "bearing_angle", "bearing_moment"};
     d.column_units = {"rad", "rad", "N m"};
     d.values = turret_[t];
     out.push_back(std::move(d));
