@@ -8,8 +8,7 @@ namespace floatsweep::engine::build {
 
 System build_system(const model::Case& c, const hydro::HydroLibrary& hydro) {
   System sys;
-  const double duration =
-      model::has_time(c.analysis) ? c.analysis.duration_s : 0.0;
+  const double duration = model::has_time(c.analysis) ? c.analysis.duration_s : 0.0;
   detail::BodyOffsets offset_of;
   std::vector<bodies::BodyComponent*> bodies;
   for (std::size_t i = 0; i < c.bodies.size(); ++i) {
@@ -24,6 +23,21 @@ System build_system(const model::Case& c, const hydro::HydroLibrary& hydro) {
     auto body = std::make_unique<bodies::BodyComponent>(b, c.environment, offset, duration);
     bodies.push_back(body.get());
     sys.add(std::move(body));
+  }
+  // the turntables' yaws: body-block coordinates after every body's six, each starting at its
+  // hull's yaw (the bearing angle zero)
+  detail::TurretOffsets turret_of;
+  for (const auto& b : c.bodies) {
+    if (!b.turret) continue;
+    const int offset = sys.size();
+    turret_of[b.name] = offset;
+    sys.add_unknown("body " + b.name + " turret yaw", b.position(5), false);
+    bodies::BearingProperties p;
+    p.inertia_zz_kg_m2 = b.turret->inertia_zz_kg_m2;
+    p.damping_n_m_s_rad = b.turret->damping_n_m_s_rad;
+    p.friction_moment_n_m = b.turret->friction_moment_n_m;
+    if (b.turret->slip_rate_rad_s) p.slip_rate_rad_s = *b.turret->slip_rate_rad_s;
+    sys.add(std::make_unique<bodies::TurretComponent>(b.name, offset_of.at(b.name), offset, p));
   }
   detail::add_hydro(c, hydro, offset_of, bodies, sys);
   for (const auto& b : c.bodies) {
@@ -60,7 +74,7 @@ System build_system(const model::Case& c, const hydro::HydroLibrary& hydro) {
             ? environment::make_wave_field(c.environment)
             : environment::WaveField());
   }
-  for (const auto& line : c.lines) detail::add_line(c, line, offset_of, water, sys);
+  for (const auto& line : c.lines) detail::add_line(c, line, offset_of, turret_of, water, sys);
   sys.finish();
   return sys;
 }
