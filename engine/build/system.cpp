@@ -1,9 +1,42 @@
 #include "engine/build/system.hpp"
 
+#include <exception>
+
 namespace floatsweep::engine::build {
 
+template <typename F>
+void System::for_each_line(std::size_t first, std::size_t last, F f) const {
+  const int count = static_cast<int>(last - first);
+  std::exception_ptr failure;
+#pragma omp parallel for num_threads(threads_) schedule(dynamic) if (threads_ > 1 && count > 1)
+  for (int k = 0; k < count; ++k) {
+    // an exception must not leave the parallel region
+    try {
+      f(first + static_cast<std::size_t>(k));
+    } catch (...) {
+#pragma omp critical(floatsweep_system_failure)
+      if (!failure) failure = std::current_exception();
+    }
+  }
+  if (failure) std::rethrow_exception(failure);
+}
+
 void System::assemble(const system::State& s, system::Assembly& out) const {
-  for (const auto& c : components_) c->assemble(s, out);
+  const std::size_t n = components_.size();
+  for (std::size_t i = 0; i < n;) {
+    if (line_index_[i] < 0) {
+      components_[i]->assemble(s, out);
+      ++i;
+      continue;
+    }
+    // lines [i, j): their blocks are independent, their pulls on the bodies kept apart
+    std::size_t j = i;
+    while (j < n && line_index_[j] >= 0) ++j;
+    for_each_line(i, j, [&](std::size_t c) { components_[c]->assemble(s, out); });
+    out.add_body_shares(static_cast<std::size_t>(line_index_[i]),
+                        static_cast<std::size_t>(line_index_[j - 1]) + 1);
+    i = j;
+  }
 }
 
 void System::start(const system::StepContext& at, const core::VecX& q, const core::VecX& v) {
@@ -11,7 +44,13 @@ void System::start(const system::StepContext& at, const core::VecX& q, const cor
 }
 
 void System::begin_step(const system::StepContext& step) {
-  for (auto& c : components_) c->begin_step(step);
+  for (std::size_t i = 0; i < components_.size(); ++i)
+    if (line_index_[i] < 0) components_[i]->begin_step(step);
+  if (!lines_.empty()) {
+    for_each_line(0, components_.size(), [&](std::size_t c) {
+      if (line_index_[c] >= 0) components_[c]->begin_step(step);
+    });
+  }
 }
 
 void System::predict(const system::StepContext& step, const core::VecX& q_n, core::VecX& q) {
@@ -19,7 +58,13 @@ void System::predict(const system::StepContext& step, const core::VecX& q_n, cor
 }
 
 void System::end_step(double t_s, const core::VecX& q, const core::VecX& v) {
-  for (auto& c : components_) c->end_step(t_s, q, v);
+  for (std::size_t i = 0; i < components_.size(); ++i)
+    if (line_index_[i] < 0) components_[i]->end_step(t_s, q, v);
+  if (!lines_.empty()) {
+    for_each_line(0, components_.size(), [&](std::size_t c) {
+      if (line_index_[c] >= 0) components_[c]->end_step(t_s, q, v);
+    });
+  }
 }
 
 std::vector<solve::ArrowBlockShape> System::block_shapes() const {
@@ -39,21 +84,23 @@ void System::add_unknown(std::string name, double q0, bool fixed) {
 
 void System::add(std::unique_ptr<system::Component> c) {
   components_.push_back(std::move(c));
+  line_index_.push_back(-1);
 }
 
 void System::add(std::unique_ptr<bodies::BodyComponent> c) {
   bodies_.push_back(c.get());
-  components_.push_back(std::move(c));
+  add(std::unique_ptr<system::Component>(std::move(c)));
 }
 
 void System::add(std::unique_ptr<connections::Spring> c) {
   springs_.push_back(c.get());
-  components_.push_back(std::move(c));
+  add(std::unique_ptr<system::Component>(std::move(c)));
 }
 
 void System::add(std::unique_ptr<lines::LineComponent> c) {
   lines_.push_back(c.get());
   components_.push_back(std::move(c));
+  line_index_.push_back(static_cast<int>(lines_.size()) - 1);
 }
 
 void System::finish() {

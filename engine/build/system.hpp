@@ -37,8 +37,18 @@ class System {
   /// An empty assembly of this system's shape.
   system::Assembly make_assembly() const { return system::Assembly(body_size(), block_shapes()); }
 
+  /// Every component's part of the Newton system, in order. A run of consecutive lines
+  /// assembles on threads() threads (OpenMP), each line into its own block and its share of
+  /// the bodies' rows (system::BodyShare), the shares then added in line order: the result is
+  /// the same, to the bit, for any number of threads.
   void assemble(const system::State& s, system::Assembly& out) const;
-  /// Forward the time integrator's calls to every component (system::Component).
+  /// The OpenMP threads the lines assemble and take their steps on (assemble, begin_step,
+  /// end_step); 1 (the default): serial.
+  void set_threads(int threads) { threads_ = threads < 1 ? 1 : threads; }
+  int threads() const { return threads_; }
+  /// Forward the time integrator's calls to every component (system::Component); the lines'
+  /// begin_step (their water kinematics) and end_step on threads() threads, each line on its
+  /// own state.
   void start(const system::StepContext& at, const core::VecX& q, const core::VecX& v);
   void begin_step(const system::StepContext& step);
   void predict(const system::StepContext& step, const core::VecX& q_n, core::VecX& q);
@@ -65,7 +75,14 @@ class System {
   std::vector<bool> fixed_;
   core::VecX q0_;
   core::VecX magnitude_;
+  /// f(i) for the components i in [first, last) (lines: independent), on threads_ threads;
+  /// an exception of one is rethrown after all have run.
+  template <typename F>
+  void for_each_line(std::size_t first, std::size_t last, F f) const;
+
   std::vector<std::unique_ptr<system::Component>> components_;
+  std::vector<int> line_index_;  ///< per component: its index in lines_ (its block), or -1
+  int threads_ = 1;
   std::vector<const bodies::BodyComponent*> bodies_;
   std::vector<const connections::Spring*> springs_;
   std::vector<const lines::LineComponent*> lines_;

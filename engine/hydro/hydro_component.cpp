@@ -129,7 +129,7 @@ void HydroSetComponent::assemble(const system::State& s, system::Assembly& out) 
   }
   if (!s.statics) {
     f_inertia.noalias() = a_inf_ * nudot;
-    if (memory_) f_memory = memory_->force(nu);
+    if (memory_) memory_->force(nu, f_memory);
   }
   for (std::size_t i = 0; i < nb; ++i) {
     const auto k = static_cast<Eigen::Index>(6 * i);

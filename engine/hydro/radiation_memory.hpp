@@ -7,10 +7,10 @@
 // t_n + (1 - alpha_f) h; mu is linear in the velocity history, so
 //   mu_f = (1 - alpha_f) mu_{n+1} + alpha_f mu_n = (h/2) K_0 nu_f + c,
 // where nu_f is the velocity at that instant and c is fixed for the step. The cost per step is
-// M products with 6n x 6n matrices.
+// one product of the 6n x 6nM kernel [K_1 ... K_M / 2] with the last M velocities, kept
+// contiguous (newest first) in a doubled ring buffer.
 
 #include <Eigen/Dense>
-#include <vector>
 
 #include "engine/hydro/retardation.hpp"
 
@@ -28,6 +28,8 @@ class RadiationMemory {
   void begin_step(double h_s, double alpha_f);
   /// mu at the step's intermediate instant for the velocity nu_f there (N, N m).
   Eigen::VectorXd force(const Eigen::VectorXd& nu_f) const;
+  /// The same into `out` (sized to nu_f's size; no allocation once it is).
+  void force(const Eigen::VectorXd& nu_f, Eigen::VectorXd& out) const;
   /// d force / d nu_f = (h/2) K_0.
   const Eigen::MatrixXd& tangent() const { return half_h_k0_; }
   /// Commits the converged velocity at the end of the step.
@@ -36,12 +38,18 @@ class RadiationMemory {
   double memory_s() const { return k_.dt_s * static_cast<double>(k_.k.size() - 1); }
 
  private:
+  /// Commits nu as the newest velocity of the window.
+  void push(const Eigen::VectorXd& nu);
+
   RetardationFunctions k_;
   Eigen::MatrixXd half_h_k0_;
-  std::vector<Eigen::VectorXd>
-      history_;  ///< ring buffer: history_[(head_ - i) mod size] = nu_{n-i}
-  std::size_t head_ = 0;
-  std::size_t filled_ = 0;  ///< how many committed velocities the buffer holds
+  /// [K_1, K_2, ..., K_{M-1}, K_M / 2] side by side: n x n M (n = 6 per body)
+  Eigen::MatrixXd kernels_;
+  /// The committed velocities in 2 M slots of n, each written twice (slots s and s + M), so
+  /// that slots [slot_, slot_ + M) hold nu_n, nu_{n-1}, ..., nu_{n+1-M} contiguously; zero
+  /// before t = 0 (rest).
+  Eigen::VectorXd window_;
+  Eigen::Index slot_ = 0;
   Eigen::VectorXd mu_n_, nu_n_, sum_, constant_;
   double alpha_f_ = 0.5;
 };

@@ -186,6 +186,7 @@ LineComponent::Target LineComponent::target(const LineEndTarget& e, const core::
 void LineComponent::assemble_end(const LineEndTarget& e, const core::Vec3& r_ref, int node,
                                  double k, const system::State& s, system::Assembly& out) const {
   const Target t = target(e, r_ref, s.q, s.t_s, s.ramp, s.statics);
+  const auto k_blk = static_cast<std::size_t>(block_index(out));
   auto local = [node](int i) { return Layout::position(node, i); };
   const core::Vec3 r = node_vector(s.q, node, 0);  // relative to r_ref
   // f: the spring's pull on the attachment; the node gets -f, hence the residual +f
@@ -199,12 +200,13 @@ void LineComponent::assemble_end(const LineEndTarget& e, const core::Vec3& r_ref
     // (bodies::point_force_yardstick), and by the line's reference tension as well, as the
     // line's own rows are: the end spring carries nothing at the catenary start, where its
     // node sits on the point, and a body row that only the line acts on needs a yardstick.
-    out.residual.segment<6>(*e.body_offset) -= t.g.transpose() * f;
-    out.scale.segment<6>(*e.body_offset) +=
-        bodies::point_force_yardstick(e.point_m, f) +
-        bodies::point_force_yardstick(e.point_m, core::Vec3(t_ref_, 0.0, 0.0));
+    // on the body's rows through this line's share (system::BodyShare: the lines assemble
+    // in parallel)
+    system::BodyShare::Part& body = out.body_share(k_blk).at(*e.body_offset);
+    body.residual -= t.g.transpose() * f;
+    body.scale += bodies::point_force_yardstick(e.point_m, f) +
+                  bodies::point_force_yardstick(e.point_m, core::Vec3(t_ref_, 0.0, 0.0));
   }
-  const auto k_blk = static_cast<std::size_t>(block_index(out));
   if (out.block_tangent(k_blk)) {
     solve::ArrowBlock& blk = out.K.blocks[k_blk];
     for (int i = 0; i < 3; ++i) blk.band(local(i), local(i)) += k;
@@ -218,7 +220,7 @@ void LineComponent::assemble_end(const LineEndTarget& e, const core::Vec3& r_ref
   if (!t.on_body || !out.body_tangent()) return;
   const int b = *e.body_offset;
   const bodies::Pose pose = bodies::make_pose(s.q.segment<6>(b));
-  out.K.body.block<6, 6>(b, b) +=
+  out.body_share(k_blk).at(b).stiffness +=
       k * t.g.transpose() * t.g - bodies::point_hessian(pose, e.point_m, f);
 }
 
@@ -361,12 +363,13 @@ void LineComponent::assemble_end_rotation(const LineEndTarget& e, int node, cons
     out.residual(offset_ + local(i)) += g(i);
     out.scale(offset_ + local(i)) += std::abs(g(i));
   }
+  const auto k_blk = static_cast<std::size_t>(block_index(out));
   if (pose) {
     // each angle's term of -J_d^T f is at most |f| (|d| = 1)
-    out.residual.segment<6>(*e.body_offset) -= jd.transpose() * f;
-    out.scale.segment<6>(*e.body_offset) += bodies::moment_yardstick(f);
+    system::BodyShare::Part& body = out.body_share(k_blk).at(*e.body_offset);
+    body.residual -= jd.transpose() * f;
+    body.scale += bodies::moment_yardstick(f);
   }
-  const auto k_blk = static_cast<std::size_t>(block_index(out));
   if (out.block_tangent(k_blk)) {
     const core::Mat3 k_tt = (kr / (len * len)) * (tau.dot(d) * p + tau * (p * d).transpose() +
                                                   (p * d) * tau.transpose());
@@ -382,8 +385,7 @@ void LineComponent::assemble_end_rotation(const LineEndTarget& e, int node, cons
     }
   }
   if (!pose || !out.body_tangent()) return;
-  const int b = *e.body_offset;
-  out.K.body.block<6, 6>(b, b) +=
+  out.body_share(k_blk).at(*e.body_offset).stiffness +=
       kr * jd.transpose() * jd - bodies::point_hessian(*pose, e.direction, f);
 }
 

@@ -81,6 +81,9 @@ class LineComponent : public system::Component {
                 const core::Vec3& start_b_m);
 
   const std::string& name() const override { return name_; }
+  /// Into the line's own block and rows; its end forces on bodies and their tangent into the
+  /// block's system::BodyShare (build::System adds the shares in line order), so that lines
+  /// assemble in parallel. Reads and writes nothing of another line's.
   void assemble(const system::State& s, system::Assembly& out) const override;
 
   /// The water around the line: the current (statics and dynamics) and the waves (dynamics,

@@ -35,7 +35,8 @@ void ArrowSolver::reshape(const ArrowMatrix& a) {
     f.pivots.resize(static_cast<std::size_t>(n));
     f.work.resize(static_cast<std::size_t>(n));
     f.inv_lower.resize(n, nb_);
-    f.unit_solves.resize(n, nb_);  // used only for fewer than nb_ rows
+    f.unit_solves.resize(n, nb_);   // used only for fewer than nb_ rows
+    f.schur_part.resize(nb_, nb_);  // the first touched.size() columns in use
     f.rows.reserve(static_cast<std::size_t>(n));
     f.touched.reserve(static_cast<std::size_t>(nb_));
     f.upper_cols.reserve(static_cast<std::size_t>(n));
@@ -154,6 +155,17 @@ void ArrowSolver::factor_block(const ArrowBlock& src, std::size_t k) {
     }
     if (any) f.upper_cols.push_back(i);
   }
+
+  // The line's term of S: U_k (A_k^-1 L_k) in the columns it touches.
+  for (std::size_t q = 0; q < f.touched.size(); ++q) {
+    auto part = f.schur_part.col(static_cast<Eigen::Index>(q));
+    part.setZero();
+    const int c = f.touched[q];
+    for (const int i : f.upper_cols) {
+      const double xic = f.inv_lower(i, c);
+      if (xic != 0.0) part += dst.upper_coupling.col(i) * xic;
+    }
+  }
 }
 
 namespace {
@@ -244,16 +256,11 @@ std::optional<int> ArrowSolver::factor_blocks(const ArrowMatrix& a,
 }
 
 std::optional<int> ArrowSolver::factor_schur() {
-  // S = B - sum_k U_k (A_k^-1 L_k), summed in block order.
+  // S = B - sum_k U_k (A_k^-1 L_k), the lines' terms (factor_block) summed in block order.
   s_ = body_;
-  for (std::size_t k = 0; k < factors_.size(); ++k) {
-    const BlockFactor& f = factors_[k];
-    const core::MatX& u = shape_[k].upper_coupling;
-    for (const int c : f.touched) {
-      for (const int i : f.upper_cols) {
-        const double xic = f.inv_lower(i, c);
-        if (xic != 0.0) s_.col(c) -= u.col(i) * xic;
-      }
+  for (const BlockFactor& f : factors_) {
+    for (std::size_t q = 0; q < f.touched.size(); ++q) {
+      s_.col(f.touched[q]) -= f.schur_part.col(static_cast<Eigen::Index>(q));
     }
   }
   schur_.compute(s_);

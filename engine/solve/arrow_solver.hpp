@@ -3,7 +3,8 @@
 // complement on the bodies:
 //   1. factor every line block A_k by banded LU with partial pivoting (in parallel over the
 //      lines: they are independent);
-//   2. S = B - sum_k U_k A_k^-1 L_k (only the body columns a line actually touches);
+//   2. S = B - sum_k U_k A_k^-1 L_k (only the body columns a line actually touches): each
+//      line's term with its block (in parallel), their sum in line order;
 //   3. factor S (dense, nb x nb);
 //   solve: y_k = A_k^-1 r_k; x_b = S^-1 (r_b - sum_k U_k y_k); x_k = y_k - A_k^-1 L_k x_b.
 // Cost linear in the number of lines and in each line's length, against the cube of the
@@ -46,9 +47,13 @@ class ArrowSolver {
     std::vector<int> upper_cols;  ///< line columns where U_k is non-zero
     std::vector<int> rows;        ///< line rows where L_k is non-zero
     core::MatX unit_solves;       ///< A_k^-1 e_r for those rows (when fewer than touched)
-    std::vector<double> work;     ///< scratch of the banded LU
-    BandSolveAids aids;           ///< inverse diagonal and U's used bandwidth
-    int failure = -1;             ///< coordinate of a failed pivot, or -1
+    /// U_k A_k^-1 L_k (scaled) in the touched columns, in their order (nb x touched): the
+    /// line's term of S, formed with the block's factors (in parallel) and summed in line
+    /// order by factor_schur (the same sum for any number of threads)
+    core::MatX schur_part;
+    std::vector<double> work;  ///< scratch of the banded LU
+    BandSolveAids aids;        ///< inverse diagonal and U's used bandwidth
+    int failure = -1;          ///< coordinate of a failed pivot, or -1
   };
   /// Sizes the storage for a's shape; allocates only when the shape changed.
   void reshape(const ArrowMatrix& a);
@@ -59,7 +64,8 @@ class ArrowSolver {
   bool scale_block(const ArrowBlock& blk, int* bad);
   /// Factors the marked blocks (all when `which` is null) in parallel; the first failure.
   std::optional<int> factor_blocks(const ArrowMatrix& a, const std::vector<char>* which);
-  /// S = B - sum_k U_k A_k^-1 L_k from the kept scaled B and every block's factors; its LU.
+  /// S = B - sum_k U_k A_k^-1 L_k from the kept scaled B and every block's schur_part, summed
+  /// in block order; its LU.
   std::optional<int> factor_schur();
 
   int nb_ = 0, n_ = 0;

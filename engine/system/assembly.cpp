@@ -12,6 +12,32 @@ Assembly::Assembly(int nb, const std::vector<solve::ArrowBlockShape>& blocks)
   residual = core::VecX::Zero(K.size());
   scale = core::VecX::Zero(K.size());
   block_tangent_.assign(blocks.size(), 1);
+  shares_.resize(blocks.size());
+}
+
+BodyShare::Part& BodyShare::at(int body_offset) {
+  for (Part& p : parts)
+    if (p.offset == body_offset) return p;
+  Part& p = parts.emplace_back();
+  p.offset = body_offset;
+  return p;
+}
+
+void Assembly::clear_shares() {
+  // clear() keeps the capacity: no allocation once every line has met its bodies
+  for (BodyShare& s : shares_) s.parts.clear();
+}
+
+void Assembly::add_body_shares(std::size_t first, std::size_t last) {
+  assert(last <= shares_.size());
+  for (std::size_t k = first; k < last; ++k) {
+    for (const BodyShare::Part& p : shares_[k].parts) {
+      residual.segment<6>(p.offset) += p.residual;
+      scale.segment<6>(p.offset) += p.scale;
+      if (body_tangent_) K.body.block<6, 6>(p.offset, p.offset) += p.stiffness;
+    }
+    shares_[k].parts.clear();
+  }
 }
 
 void Assembly::reset(bool with_tangent) {
@@ -19,6 +45,7 @@ void Assembly::reset(bool with_tangent) {
   std::fill(block_tangent_.begin(), block_tangent_.end(), with_tangent ? 1 : 0);
   residual.setZero();
   scale.setZero();
+  clear_shares();
   if (with_tangent) {
     K.set_zero();
     C.set_zero();
@@ -32,6 +59,7 @@ void Assembly::reset_blocks(const std::vector<char>& blocks) {
   block_tangent_ = blocks;
   residual.setZero();
   scale.setZero();
+  clear_shares();
   for (std::size_t k = 0; k < blocks.size(); ++k) {
     if (!blocks[k]) continue;
     for (solve::ArrowMatrix* m : {&K, &C, &M}) m->set_zero_block(k);

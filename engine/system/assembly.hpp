@@ -25,6 +25,23 @@ struct State {
   bool statics = false;
 };
 
+/// What one line block adds to the bodies' rows: its end forces on the bodies (residual and
+/// yardstick) and their tangent in the bodies' block of K. Kept apart while the lines assemble
+/// in parallel, then added to the bodies' rows in line order (add_body_shares), so that the
+/// sums, and every result, do not depend on the number of threads.
+struct BodyShare {
+  struct Part {
+    int offset = 0;                             ///< the body's first coordinate
+    core::Vec6 residual = core::Vec6::Zero();   ///< N, N m
+    core::Vec6 scale = core::Vec6::Zero();      ///< N, N m
+    core::Mat6 stiffness = core::Mat6::Zero();  ///< dR/dq of the body's rows
+  };
+  /// One per body the line's ends act on (one or two).
+  std::vector<Part> parts;
+  /// The part of the body whose first coordinate is `body_offset`, appended (zero) if new.
+  Part& at(int body_offset);
+};
+
 class Assembly {
  public:
   /// n body coordinates and no line blocks.
@@ -50,12 +67,21 @@ class Assembly {
     scale.segment(offset, r.size()) += r.cwiseAbs();
   }
 
+  /// Line block k's share of the bodies' rows (BodyShare), emptied by reset() and
+  /// reset_blocks().
+  BodyShare& body_share(std::size_t k) { return shares_[k]; }
+  /// Adds the shares of blocks [first, last) to the bodies' rows, in block order (the bodies'
+  /// block of K only when body_tangent()).
+  void add_body_shares(std::size_t first, std::size_t last);
+
   core::VecX residual;
   core::VecX scale;  ///< sum of |contributions| per row: the yardstick for convergence
   solve::ArrowMatrix K, C, M;
 
  private:
+  void clear_shares();
   bool body_tangent_ = true;
+  std::vector<BodyShare> shares_;    ///< one per line block
   std::vector<char> block_tangent_;  ///< one flag per line block
 };
 

@@ -105,6 +105,7 @@ GeneralizedAlpha::GeneralizedAlpha(build::System& sys, StepperOptions options)
       assembly_(sys.make_assembly()),
       tangent_(sys.body_size(), sys.block_shapes()),
       solver_(options.solver, options.threads) {
+  sys_.set_threads(options.threads);
   block_.assign(static_cast<std::size_t>(sys.body_size()), 0);
   for (std::size_t b = 0; b < sys.bodies().size(); ++b) {
     for (int k = 0; k < 6; ++k) {

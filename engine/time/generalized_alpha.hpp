@@ -60,7 +60,9 @@ struct StepperOptions {
   /// lines' tangents are assembled and their blocks factorised again; otherwise everything.
   bool refresh_per_line = true;
   solve::SolverKind solver = solve::SolverKind::arrow;
-  int threads = 1;  ///< for the line blocks of the solve
+  /// OpenMP threads for the lines: their assembly, kinematics and blocks of the solve
+  /// (System::set_threads, ArrowSolver); the results do not depend on it, to the bit.
+  int threads = 1;
 };
 
 /// A reused factorisation is dropped when an iteration reduces the scaled residual by less
