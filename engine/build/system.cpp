@@ -70,7 +70,8 @@ void System::end_step(double t_s, const core::VecX& q, const core::VecX& v) {
 std::vector<solve::ArrowBlockShape> System::block_shapes() const {
   std::vector<solve::ArrowBlockShape> out;
   for (const auto* l : lines_) {
-    out.push_back({l->unknowns(), lines::kLineHalfBandwidth, lines::kLineHalfBandwidth});
+    out.push_back(
+        {l->unknowns(), lines::kLineHalfBandwidth, lines::kLineHalfBandwidth, l->coupled_rows()});
   }
   return out;
 }

@@ -43,8 +43,9 @@ class RadiationMemory {
 
   RetardationFunctions k_;
   Eigen::MatrixXd half_h_k0_;
-  /// [K_1, K_2, ..., K_{M-1}, K_M / 2] side by side: n x n M (n = 6 per body)
-  Eigen::MatrixXd kernels_;
+  /// [K_1, K_2, ..., K_{M-1}, K_M / 2] side by side: n x n M (n = 6 per body), row-major
+  /// (its product is n long dot products)
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> kernels_;
   /// The committed velocities in 2 M slots of n, each written twice (slots s and s + M), so
   /// that slots [slot_, slot_ + M) hold nu_n, nu_{n-1}, ..., nu_{n+1-M} contiguously; zero
   /// before t = 0 (rest).

@@ -134,6 +134,18 @@ double LineComponent::magnitude(int k) const {
   return std::max(1.0, std::abs(v));
 }
 
+std::vector<int> LineComponent::coupled_rows() const {
+  std::vector<int> rows;
+  for (const int node : {0, elements()}) {
+    for (int i = 0; i < 3; ++i) {
+      rows.push_back(Layout::position(node, i));
+      rows.push_back(Layout::tangent(node, i));
+    }
+  }
+  std::sort(rows.begin(), rows.end());
+  return rows;
+}
+
 std::string LineComponent::unknown_name(int k) const {
   return Layout::name(k);
 }
@@ -200,16 +212,18 @@ void LineComponent::assemble_end(const LineEndTarget& e, const core::Vec3& r_ref
     // (bodies::point_force_yardstick), and by the line's reference tension as well, as the
     // line's own rows are: the end spring carries nothing at the catenary start, where its
     // node sits on the point, and a body row that only the line acts on needs a yardstick.
-    // on the body's rows through this line's share (system::BodyShare: the lines assemble
-    // in parallel)
+    // Through the line's share of the bodies' rows (system::BodyShare: lines assemble in
+    // parallel).
     system::BodyShare::Part& body = out.body_share(k_blk).at(*e.body_offset);
     body.residual -= t.g.transpose() * f;
     body.scale += bodies::point_force_yardstick(e.point_m, f) +
                   bodies::point_force_yardstick(e.point_m, core::Vec3(t_ref_, 0.0, 0.0));
   }
+  solve::ArrowBlock& blk = out.K.blocks[k_blk];
   if (out.block_tangent(k_blk)) {
-    solve::ArrowBlock& blk = out.K.blocks[k_blk];
     for (int i = 0; i < 3; ++i) blk.band(local(i), local(i)) += k;
+  }
+  if (out.coupling_tangent(k_blk)) {
     if (t.on_body) {
       for (int i = 0; i < 3; ++i) {
         blk.lower_coupling.block<1, 6>(local(i), *e.body_offset) -= k * t.g.row(i);
@@ -370,12 +384,14 @@ void LineComponent::assemble_end_rotation(const LineEndTarget& e, int node, cons
     body.residual -= jd.transpose() * f;
     body.scale += bodies::moment_yardstick(f);
   }
+  solve::ArrowBlock& blk = out.K.blocks[k_blk];
   if (out.block_tangent(k_blk)) {
     const core::Mat3 k_tt = (kr / (len * len)) * (tau.dot(d) * p + tau * (p * d).transpose() +
                                                   (p * d) * tau.transpose());
-    solve::ArrowBlock& blk = out.K.blocks[k_blk];
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j) blk.band(local(i), local(j)) += k_tt(i, j);
+  }
+  if (out.coupling_tangent(k_blk)) {
     if (pose) {
       const core::Mat36 k_tb = -(kr / len) * p * jd;  // d g / d q_body
       for (int i = 0; i < 3; ++i) {

@@ -117,6 +117,10 @@ class LineComponent : public system::Component {
 
   int offset() const { return offset_; }
   int unknowns() const { return n_; }
+  /// The line's unknowns (local, ascending) its end connections couple with the bodies: the
+  /// end nodes' positions and tangents. Its block's couplings are zero in every other row
+  /// (solve::ArrowBlock::coupled).
+  std::vector<int> coupled_rows() const;
   int elements() const { return static_cast<int>(length_.size()); }
   double reference_tension_n() const { return t_ref_; }
   /// The line's unknowns at the catenary start, in the system's (scaled) variables.

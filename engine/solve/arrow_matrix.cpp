@@ -12,6 +12,12 @@ ArrowMatrix::ArrowMatrix(int nb, const std::vector<ArrowBlockShape>& blocks_shap
     const ArrowBlockShape& s = blocks_shape[k];
     ArrowBlock& b = blocks[k];
     b.offset = size_;
+    b.coupled = s.coupled;
+    if (b.coupled.empty()) {
+      b.coupled.resize(static_cast<std::size_t>(s.size));
+      for (int i = 0; i < s.size; ++i) b.coupled[static_cast<std::size_t>(i)] = i;
+    }
+    assert(std::is_sorted(b.coupled.begin(), b.coupled.end()) && b.coupled.back() < s.size);
     b.band = BandMatrix(s.size, s.lower, s.upper);
     b.lower_coupling = core::MatX::Zero(s.size, nb);
     b.upper_coupling = core::MatX::Zero(nb, s.size);
@@ -47,12 +53,32 @@ void ArrowMatrix::set_zero_block(std::size_t k) {
   b.upper_coupling.setZero();
 }
 
+void ArrowMatrix::set_zero_bodies() {
+  body.setZero();
+  for (ArrowBlock& b : blocks) {
+    for (const int r : b.coupled) {
+      b.lower_coupling.row(r).setZero();
+      b.upper_coupling.col(r).setZero();
+    }
+  }
+}
+
 namespace {
+// in the coupled rows only: elsewhere the couplings are zero in all three
+void combine_couplings(ArrowBlock& o, double a, const ArrowBlock& bx, double b,
+                       const ArrowBlock& by, double c, const ArrowBlock& bz) {
+  for (const int r : o.coupled) {
+    o.lower_coupling.row(r) =
+        a * bx.lower_coupling.row(r) + b * by.lower_coupling.row(r) + c * bz.lower_coupling.row(r);
+    o.upper_coupling.col(r) =
+        a * bx.upper_coupling.col(r) + b * by.upper_coupling.col(r) + c * bz.upper_coupling.col(r);
+  }
+}
+
 void combine_block(ArrowBlock& o, double a, const ArrowBlock& bx, double b, const ArrowBlock& by,
                    double c, const ArrowBlock& bz) {
   o.band.set_combination(a, bx.band, b, by.band, c, bz.band);
-  o.lower_coupling = a * bx.lower_coupling + b * by.lower_coupling + c * bz.lower_coupling;
-  o.upper_coupling = a * bx.upper_coupling + b * by.upper_coupling + c * bz.upper_coupling;
+  combine_couplings(o, a, bx, b, by, c, bz);
 }
 }  // namespace
 
@@ -73,6 +99,16 @@ void ArrowMatrix::set_combination_blocks(double a, const ArrowMatrix& x, double 
          z.blocks.size() == blocks.size() && which.size() == blocks.size());
   for (std::size_t k = 0; k < blocks.size(); ++k) {
     if (which[k]) combine_block(blocks[k], a, x.blocks[k], b, y.blocks[k], c, z.blocks[k]);
+  }
+}
+
+void ArrowMatrix::set_combination_bodies(double a, const ArrowMatrix& x, double b,
+                                         const ArrowMatrix& y, double c, const ArrowMatrix& z) {
+  assert(x.blocks.size() == blocks.size() && y.blocks.size() == blocks.size() &&
+         z.blocks.size() == blocks.size());
+  body = a * x.body + b * y.body + c * z.body;
+  for (std::size_t k = 0; k < blocks.size(); ++k) {
+    combine_couplings(blocks[k], a, x.blocks[k], b, y.blocks[k], c, z.blocks[k]);
   }
 }
 

@@ -10,6 +10,7 @@
 //
 // Blocks follow each other without gaps: block k starts at offset_k = nb + sum_{j<k} n_j.
 
+#include <utility>
 #include <vector>
 
 #include "engine/core/types.hpp"
@@ -18,7 +19,10 @@
 namespace floatsweep::engine::solve {
 
 struct ArrowBlock {
-  int offset = 0;             ///< first coordinate of the block in the whole system
+  int offset = 0;  ///< first coordinate of the block in the whole system
+  /// The block's rows where L_k (and the columns where U_k) may be non-zero, ascending: the
+  /// line's coordinates at its end connections (every row when its shape names none).
+  std::vector<int> coupled;
   BandMatrix band;            ///< A_k
   core::MatX lower_coupling;  ///< L_k: n_k x nb
   core::MatX upper_coupling;  ///< U_k: nb x n_k
@@ -26,9 +30,13 @@ struct ArrowBlock {
 
 /// Shape of one block: its size and band half-widths.
 struct ArrowBlockShape {
+  ArrowBlockShape() = default;
+  ArrowBlockShape(int size_, int lower_, int upper_, std::vector<int> coupled_ = {})
+      : size(size_), lower(lower_), upper(upper_), coupled(std::move(coupled_)) {}
   int size = 0;
   int lower = 0;
   int upper = 0;
+  std::vector<int> coupled;  ///< ArrowBlock::coupled (empty: every row)
 };
 
 class ArrowMatrix {
@@ -43,6 +51,9 @@ class ArrowMatrix {
   void set_zero();
   /// Zeroes line block k: its band and its couplings with the bodies.
   void set_zero_block(std::size_t k);
+  /// Zeroes the bodies' block and every block's couplings with it (not the bands; in the
+  /// coupled rows only).
+  void set_zero_bodies();
   /// this += c * other (same shape).
   void add_scaled(double c, const ArrowMatrix& other);
   /// this = a x + b y + c z (the same shape), in one pass over the storage: the Newton matrix
@@ -53,6 +64,9 @@ class ArrowMatrix {
   /// block and the other lines are left as they are.
   void set_combination_blocks(double a, const ArrowMatrix& x, double b, const ArrowMatrix& y,
                               double c, const ArrowMatrix& z, const std::vector<char>& blocks);
+  /// The same for the bodies' block and every block's couplings only (not the bands).
+  void set_combination_bodies(double a, const ArrowMatrix& x, double b, const ArrowMatrix& y,
+                              double c, const ArrowMatrix& z);
   /// A x.
   core::VecX multiply(const core::VecX& x) const;
   /// The whole matrix, dense (tests, and the dense fallback for small systems).

@@ -38,6 +38,7 @@ void ArrowSolver::reshape(const ArrowMatrix& a) {
     f.unit_solves.resize(n, nb_);   // used only for fewer than nb_ rows
     f.schur_part.resize(nb_, nb_);  // the first touched.size() columns in use
     f.rows.reserve(static_cast<std::size_t>(n));
+    f.unit_rows.reserve(static_cast<std::size_t>(n));
     f.touched.reserve(static_cast<std::size_t>(nb_));
     f.upper_cols.reserve(static_cast<std::size_t>(n));
     shape_[k].upper_coupling.resize(nb_, n);
@@ -73,28 +74,38 @@ void ArrowSolver::factor_block(const ArrowBlock& src, std::size_t k) {
     for (int i = i0; i <= i1; ++i) lc[i] = fixed(off + i) ? 0.0 : ac[i] * s[i] * sj;
   }
   f.failure = -1;
+  f.unit_rows.clear();  // a new LU: the unit solves are to be done again
   if (const auto col = banded_lu_factor(f.lu, f.pivots, f.work)) {
     f.failure = off + *col;
     return;
   }
   band_solve_aids(f.lu, f.pivots, f.aids);
+  couple_block(src, k);
+}
+
+void ArrowSolver::couple_block(const ArrowBlock& src, std::size_t k) {
+  BlockFactor& f = factors_[k];
+  ArrowBlock& dst = shape_[k];
+  const int n = src.band.size();
+  const int off = src.offset;
+  const double* s = scale_.data() + off;
+  const auto fixed = [&](int i) { return static_cast<bool>(fixed_[static_cast<std::size_t>(i)]); };
 
   // A_k^-1 L_k, only for the body columns the line touches. First the scaled L_k and the
-  // rows where it is non-zero (the line's coordinates at its connections).
+  // rows where it is non-zero (the line's coordinates at its connections, among the block's
+  // coupled rows).
   f.touched.clear();
   f.rows.clear();
   double* row_used = f.work.data();  // free once the LU is done
   std::fill(row_used, row_used + n, 0.0);
   for (int c = 0; c < nb_; ++c) {
     double* xc = f.inv_lower.col(c).data();
-    if (fixed(c)) {
-      std::fill(xc, xc + n, 0.0);
-      continue;
-    }
+    std::fill(xc, xc + n, 0.0);
+    if (fixed(c)) continue;
     const double* lc = src.lower_coupling.col(c).data();
     const double sc = scale_(c);
     bool any = false;
-    for (int i = 0; i < n; ++i) {
+    for (const int i : src.coupled) {
       const double v = fixed(off + i) ? 0.0 : lc[i] * s[i] * sc;
       xc[i] = v;
       if (v != 0.0) {
@@ -104,19 +115,23 @@ void ArrowSolver::factor_block(const ArrowBlock& src, std::size_t k) {
     }
     if (any) f.touched.push_back(c);
   }
-  for (int i = 0; i < n; ++i) {
+  for (const int i : src.coupled) {
     if (row_used[i] != 0.0) f.rows.push_back(i);
   }
   if (f.rows.size() < f.touched.size()) {
     // Fewer coupled rows than columns (a fairlead: three positions, six body DOFs): solve for
     // the unit vectors of those rows, Z = A_k^-1 E, and combine, A_k^-1 L_k = Z (E^T L_k).
+    // Z depends on the LU and the rows only: kept through refactor_bodies.
     const int nr = static_cast<int>(f.rows.size());
-    for (int q = 0; q < nr; ++q) {
-      double* z = f.unit_solves.col(q).data();
-      const int r = f.rows[static_cast<std::size_t>(q)];
-      std::fill(z, z + n, 0.0);
-      z[r] = 1.0;
-      banded_lu_solve(f.lu, f.pivots, z, r, &f.aids);
+    if (f.unit_rows != f.rows) {
+      for (int q = 0; q < nr; ++q) {
+        double* z = f.unit_solves.col(q).data();
+        const int r = f.rows[static_cast<std::size_t>(q)];
+        std::fill(z, z + n, 0.0);
+        z[r] = 1.0;
+        banded_lu_solve(f.lu, f.pivots, z, r, &f.aids);
+      }
+      f.unit_rows = f.rows;
     }
     for (const int c : f.touched) {
       double* xc = f.inv_lower.col(c).data();
@@ -138,9 +153,9 @@ void ArrowSolver::factor_block(const ArrowBlock& src, std::size_t k) {
     }
   }
 
-  // Scaled U_k and its non-zero columns.
+  // Scaled U_k and its non-zero columns (read only there).
   f.upper_cols.clear();
-  for (int i = 0; i < n; ++i) {
+  for (const int i : src.coupled) {
     double* uc = dst.upper_coupling.col(i).data();
     if (fixed(off + i)) {
       std::fill(uc, uc + nb_, 0.0);
@@ -171,7 +186,7 @@ void ArrowSolver::factor_block(const ArrowBlock& src, std::size_t k) {
 namespace {
 // Equilibration by the diagonal; a zero diagonal (a constraint's multiplier, or a coordinate
 // only pivoting can reach) keeps its units and is left to the pivot test.
-bool set_scale(core::VecX& scale, const std::vector<bool>& fixed, int i, double diagonal) {
+bool set_scale(core::VecX& scale, const std::vector<char>& fixed, int i, double diagonal) {
   const double d = fixed[static_cast<std::size_t>(i)] ? 1.0 : std::abs(diagonal);
   scale(i) = d > 0.0 ? 1.0 / std::sqrt(d) : 1.0;
   return std::isfinite(d);
@@ -192,8 +207,8 @@ std::optional<int> ArrowSolver::factor(const ArrowMatrix& a, const std::vector<b
                                        int threads) {
   reshape(a);
   threads_ = std::max(1, threads);
-  fixed_ = fixed;
-  fixed_.resize(static_cast<std::size_t>(n_), false);
+  fixed_.assign(fixed.begin(), fixed.end());
+  fixed_.resize(static_cast<std::size_t>(n_), 0);
   for (int i = 0; i < nb_; ++i) {
     if (!set_scale(scale_, fixed_, i, a.body(i, i))) return i;
   }
@@ -203,6 +218,11 @@ std::optional<int> ArrowSolver::factor(const ArrowMatrix& a, const std::vector<b
   }
   if (auto failed = factor_blocks(a, nullptr)) return failed;
   if (nb_ == 0) return std::nullopt;
+  scale_body(a);
+  return factor_schur();
+}
+
+void ArrowSolver::scale_body(const ArrowMatrix& a) {
   body_.resize(nb_, nb_);
   for (int c = 0; c < nb_; ++c) {
     const bool fc = fixed_[static_cast<std::size_t>(c)];
@@ -211,6 +231,18 @@ std::optional<int> ArrowSolver::factor(const ArrowMatrix& a, const std::vector<b
                         ? (r == c ? 1.0 : 0.0)
                         : a.body(r, c) * scale_(r) * scale_(c);
     }
+  }
+}
+
+std::optional<int> ArrowSolver::refactor_bodies(const ArrowMatrix& a) {
+  assert(a.size() == n_ && a.body_size() == nb_ && a.blocks.size() == factors_.size());
+  if (nb_ == 0) return std::nullopt;
+  scale_body(a);
+  // each line's couplings with its kept LU; its Schur term with them (as factor_blocks)
+  const int count = static_cast<int>(factors_.size());
+#pragma omp parallel for num_threads(threads_) schedule(dynamic) if (threads_ > 1 && count > 1)
+  for (int k = 0; k < count; ++k) {
+    couple_block(a.blocks[static_cast<std::size_t>(k)], static_cast<std::size_t>(k));
   }
   return factor_schur();
 }

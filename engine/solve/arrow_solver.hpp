@@ -33,6 +33,10 @@ class ArrowSolver {
   /// equilibration of the body coordinates is kept, so the kept factors stay consistent.
   /// Returns a coordinate that makes the matrix singular, or nothing on success.
   std::optional<int> refactor_blocks(const ArrowMatrix& a, const std::vector<char>& blocks);
+  /// After factor(): the bodies' block and every line's couplings with the bodies have
+  /// changed in a, the lines' bands have not: S is formed again from them with the kept LU
+  /// of every line block (no band is factorised) and the kept equilibration.
+  std::optional<int> refactor_bodies(const ArrowMatrix& a);
   /// Solves A x = b (fixed rows of b are ignored and their x is 0). Requires factor().
   core::VecX solve(const core::VecX& b) const;
 
@@ -47,6 +51,7 @@ class ArrowSolver {
     std::vector<int> upper_cols;  ///< line columns where U_k is non-zero
     std::vector<int> rows;        ///< line rows where L_k is non-zero
     core::MatX unit_solves;       ///< A_k^-1 e_r for those rows (when fewer than touched)
+    std::vector<int> unit_rows;   ///< the rows unit_solves holds, with this LU (empty: none)
     /// U_k A_k^-1 L_k (scaled) in the touched columns, in their order (nb x touched): the
     /// line's term of S, formed with the block's factors (in parallel) and summed in line
     /// order by factor_schur (the same sum for any number of threads)
@@ -57,8 +62,12 @@ class ArrowSolver {
   };
   /// Sizes the storage for a's shape; allocates only when the shape changed.
   void reshape(const ArrowMatrix& a);
-  /// Scales, fixes and factors block k, then A_k^-1 L_k.
+  /// Scales, fixes and factors block k, then couple_block.
   void factor_block(const ArrowBlock& src, std::size_t k);
+  /// A_k^-1 L_k, the scaled U_k and the block's Schur term, with its LU.
+  void couple_block(const ArrowBlock& src, std::size_t k);
+  /// body_: the scaled B, fixed rows and columns the identity.
+  void scale_body(const ArrowMatrix& a);
   /// The equilibration of block k's coordinates; false if its diagonal is not finite (the
   /// coordinate in *bad).
   bool scale_block(const ArrowBlock& blk, int* bad);
@@ -72,7 +81,7 @@ class ArrowSolver {
   int threads_ = 1;
   double solve_work_ = 0.0;  ///< multiply-adds of the block solves (is solve() worth forking?)
   core::VecX scale_;
-  std::vector<bool> fixed_;
+  std::vector<char> fixed_;        ///< per coordinate: held (a byte each: read in inner loops)
   std::vector<ArrowBlock> shape_;  ///< offsets and U_k of the (scaled) blocks (no band, no L_k)
   std::vector<BlockFactor> factors_;
   std::vector<int> todo_;  ///< the blocks factor_blocks() factors (kept: no allocation)

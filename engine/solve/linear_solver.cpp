@@ -31,6 +31,15 @@ std::optional<int> LinearSolver::refactor_blocks(const ArrowMatrix& a,
   return bad;
 }
 
+std::optional<int> LinearSolver::refactor_bodies(const ArrowMatrix& a,
+                                                 const std::vector<bool>& fixed) {
+  if (!factored_ || kind_ != SolverKind::arrow) return factor(a, fixed);
+  factored_ = false;
+  auto bad = arrow_.refactor_bodies(a);
+  factored_ = !bad;
+  return bad;
+}
+
 core::VecX LinearSolver::solve(const core::VecX& b) const {
   return kind_ == SolverKind::arrow ? arrow_.solve(b) : sparse_->solve(b);
 }

@@ -31,6 +31,9 @@ class LinearSolver {
   /// (ArrowSolver::refactor_blocks); the general sparse LU factorises the whole of a again.
   std::optional<int> refactor_blocks(const ArrowMatrix& a, const std::vector<bool>& fixed,
                                      const std::vector<char>& blocks);
+  /// After factor(): only the bodies' block and the lines' couplings with it have changed in
+  /// a (ArrowSolver::refactor_bodies); the general sparse LU factorises the whole of a again.
+  std::optional<int> refactor_bodies(const ArrowMatrix& a, const std::vector<bool>& fixed);
   /// Solves A x = b with the last factorisation (fixed rows: x = 0).
   core::VecX solve(const core::VecX& b) const;
   bool factored() const { return factored_; }

@@ -28,6 +28,16 @@ void Assembly::clear_shares() {
   for (BodyShare& s : shares_) s.parts.clear();
 }
 
+void Assembly::reset_bodies() {
+  body_tangent_ = true;
+  couplings_ = true;
+  std::fill(block_tangent_.begin(), block_tangent_.end(), 0);
+  residual.setZero();
+  scale.setZero();
+  clear_shares();
+  for (solve::ArrowMatrix* m : {&K, &C, &M}) m->set_zero_bodies();
+}
+
 void Assembly::add_body_shares(std::size_t first, std::size_t last) {
   assert(last <= shares_.size());
   for (std::size_t k = first; k < last; ++k) {
@@ -42,6 +52,7 @@ void Assembly::add_body_shares(std::size_t first, std::size_t last) {
 
 void Assembly::reset(bool with_tangent) {
   body_tangent_ = with_tangent;
+  couplings_ = false;
   std::fill(block_tangent_.begin(), block_tangent_.end(), with_tangent ? 1 : 0);
   residual.setZero();
   scale.setZero();
@@ -56,6 +67,7 @@ void Assembly::reset(bool with_tangent) {
 void Assembly::reset_blocks(const std::vector<char>& blocks) {
   assert(blocks.size() == block_tangent_.size());
   body_tangent_ = false;
+  couplings_ = false;
   block_tangent_ = blocks;
   residual.setZero();
   scale.setZero();

@@ -55,10 +55,16 @@ class Assembly {
   /// block) only: the bodies' block and the other lines keep their last tangents. A partial
   /// refresh of a modified-Newton matrix (time/generalized_alpha.hpp).
   void reset_blocks(const std::vector<char>& blocks);
+  /// Zeroes the residual, the bodies' block and every line's couplings with the bodies: the
+  /// lines' bands keep their last tangents. The refresh of a modified-Newton matrix in the
+  /// bodies' rows and columns alone (time/generalized_alpha.hpp).
+  void reset_bodies();
   /// Whether this evaluation adds to the bodies' block of K, C and M.
   bool body_tangent() const { return body_tangent_; }
-  /// Whether this evaluation adds to line block k: its band and its couplings with the bodies.
+  /// Whether this evaluation adds to line block k's band.
   bool block_tangent(std::size_t k) const { return block_tangent_[k] != 0; }
+  /// Whether this evaluation adds to line block k's couplings with the bodies.
+  bool coupling_tangent(std::size_t k) const { return couplings_ || block_tangent_[k] != 0; }
 
   /// Adds r to the residual rows [offset, offset + r.size()) and |r| to their force scale.
   template <typename Derived>
@@ -81,6 +87,7 @@ class Assembly {
  private:
   void clear_shares();
   bool body_tangent_ = true;
+  bool couplings_ = false;           ///< every block's couplings (reset_bodies)
   std::vector<BodyShare> shares_;    ///< one per line block
   std::vector<char> block_tangent_;  ///< one flag per line block
 };

@@ -157,6 +157,13 @@ void GeneralizedAlpha::form_tangent(double c_m, double c_c, double c_k,
   }
 }
 
+bool GeneralizedAlpha::refresh_bodies(int it) const {
+  if (!options_.refresh_bodies || options_.partitioned || tangent_.body_size() == 0 ||
+      tangent_.blocks.empty())
+    return false;
+  return it == 0;
+}
+
 bool GeneralizedAlpha::select_slow_blocks() {
   if (!options_.refresh_per_line || parts_.size() != previous_parts_.size()) return false;
   const auto slow = [&](std::size_t p) {
@@ -222,10 +229,13 @@ int GeneralizedAlpha::step(Kinematics& s, double h) {
   // a factorisation of an earlier step is kept while it converges fast (reuse_tangent)
   bool fresh = !(options_.reuse_tangent && solver_.factored() && factored_h_ == h);
   bool partial = false;  // only the slow lines' blocks are refreshed (slow_blocks_)
+  bool bodies = false;   // only the bodies' block and the lines' couplings are refreshed
   auto evaluate = [&](bool with_tangent) {
     const auto t0 = Clock::now();
     if (partial) {
       assembly_.reset_blocks(slow_blocks_);
+    } else if (bodies && !with_tangent) {
+      assembly_.reset_bodies();
     } else {
       assembly_.reset(with_tangent);
     }
@@ -234,6 +244,7 @@ int GeneralizedAlpha::step(Kinematics& s, double h) {
   };
   for (int it = 0; it <= options_.max_iterations; ++it) {
     alpha_points(c_, h, q_n, v_n, a_n, q, a, v, q_f, v_f, a_m);
+    bodies = !fresh && refresh_bodies(it);
     evaluate(fresh);
     previous_parts_.swap(parts_);
     residual = scaled_residual(assembly_, sys_.fixed(), &worst, &parts_);
@@ -261,12 +272,21 @@ int GeneralizedAlpha::step(Kinematics& s, double h) {
     if (!fresh && !(residual <= kRefactorRate * previous)) {
       // The kept factorisation converges too slowly here: a new tangent, of only the lines
       // that converge slowly when the others still do (a touchdown moving along one line).
+      bodies = false;
       partial = select_slow_blocks();
       fresh = !partial;
       evaluate(true);
     }
     const auto t0 = Clock::now();
-    if (fresh || partial) {
+    if (bodies && !fresh && !partial) {
+      const double c_m = (1.0 - am) * da_dq, c_c = (1.0 - af) * dv_dq, c_k = 1.0 - af;
+      tangent_.set_combination_bodies(c_m, assembly_.M, c_c, assembly_.C, c_k, assembly_.K);
+      if (const auto bad = solver_.refactor_bodies(tangent_, sys_.fixed())) {
+        factored_h_ = 0.0;
+        throw core::NumericalError(s.t_s + h, sys_.dof_name(*bad), "singular Newton matrix");
+      }
+      ++total_body_refreshes_;
+    } else if (fresh || partial) {
       const double c_m = (1.0 - am) * da_dq, c_c = (1.0 - af) * dv_dq, c_k = 1.0 - af;
       form_tangent(c_m, c_c, c_k, partial ? &slow_blocks_ : nullptr);
       const auto bad = partial ? solver_.refactor_blocks(tangent_, sys_.fixed(), slow_blocks_)
@@ -288,6 +308,7 @@ int GeneralizedAlpha::step(Kinematics& s, double h) {
     previous = residual;
     fresh = !options_.reuse_tangent;
     partial = false;
+    bodies = false;
   }
   std::ostringstream detail;
   detail << "Newton did not converge in " << options_.max_iterations

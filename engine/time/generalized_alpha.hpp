@@ -59,6 +59,12 @@ struct StepperOptions {
   /// kRefactorRate) while the bodies' rows and the other lines still converge, only those
   /// lines' tangents are assembled and their blocks factorised again; otherwise everything.
   bool refresh_per_line = true;
+  /// With reuse_tangent: the bodies' block of the kept matrix and the lines' couplings with
+  /// it are refreshed at every step's predictor (their tangents assembled with its residual,
+  /// the Schur complement formed again with the lines' kept factors: no band is factorised).
+  /// The fairleads' Jacobians turn with the bodies: a matrix kept from a few steps back
+  /// couples them wrongly, and the bodies' rows and the fairlead nodes converge slowly.
+  bool refresh_bodies = true;
   solve::SolverKind solver = solve::SolverKind::arrow;
   /// OpenMP threads for the lines: their assembly, kinematics and blocks of the solve
   /// (System::set_threads, ArrowSolver); the results do not depend on it, to the bit.
@@ -93,6 +99,8 @@ class GeneralizedAlpha {
   long total_factorisations() const { return total_factorisations_; }
   /// Line blocks factorised so far (a whole factorisation counts every line).
   long total_block_factorisations() const { return total_block_factorisations_; }
+  /// Refreshes of the bodies' block alone (refresh_bodies) so far.
+  long total_body_refreshes() const { return total_body_refreshes_; }
   /// Wall time spent assembling (residuals and tangents) and in the linear solver, s.
   double assembly_seconds() const { return assembly_s_; }
   double solve_seconds() const { return solve_s_; }
@@ -107,6 +115,9 @@ class GeneralizedAlpha {
   /// when the whole matrix is to be refreshed instead (the bodies' rows are slow, or every
   /// line is, or none is).
   bool select_slow_blocks();
+  /// Whether iteration `it` of a step with a kept matrix refreshes the bodies' block
+  /// (refresh_bodies).
+  bool refresh_bodies(int it) const;
 
   system::Assembly assembly_;
   solve::ArrowMatrix tangent_;
@@ -123,6 +134,7 @@ class GeneralizedAlpha {
   std::vector<double> parts_, previous_parts_;  ///< scaled_residual's parts, this and last
   std::vector<char> slow_blocks_;               ///< the lines to refresh (select_slow_blocks)
   long total_iterations_ = 0, total_factorisations_ = 0, total_block_factorisations_ = 0;
+  long total_body_refreshes_ = 0;
   double assembly_s_ = 0.0, solve_s_ = 0.0;
 };
 

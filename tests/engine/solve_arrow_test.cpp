@@ -745,3 +745,47 @@ TEST(SolveArrowBand, SolveAidsMatchPlainSolveAndDenseLu) {
 }
 
 }  // namespace
+
+// refactor_bodies: the bodies' block and the lines' couplings replaced, the bands kept (with
+// every row coupled, and with the couplings' rows declared in the shapes, as the lines do):
+// the solution is the dense LU's of the matrix so assembled.
+TEST(SolveArrowSolver, RefactorBodiesKeepsTheBands) {
+  std::mt19937 rng(23);
+  auto declared = [](std::vector<ArrowBlockShape> shapes) {
+    for (auto& s : shapes) {
+      s.coupled.clear();
+      for (int r = 0; r < s.size; ++r)
+        if (r < 3 || r >= s.size - 3) s.coupled.push_back(r);
+    }
+    return shapes;
+  };
+  for (const auto& shapes : {three_lines(), thirteen_lines(), declared(thirteen_lines())}) {
+    for (const bool with_fixed : {false, true}) {
+      SCOPED_TRACE(std::to_string(shapes.size()) + " blocks" + (with_fixed ? ", fixed" : "") +
+                   (shapes.front().coupled.empty() ? "" : ", coupled rows declared"));
+      ArrowMatrix kept = random_arrow(12, shapes, rng, false);
+      const std::vector<bool> fixed =
+          with_fixed ? some_fixed(kept)
+                     : std::vector<bool>(static_cast<std::size_t>(kept.size()), false);
+      ArrowSolver solver;
+      ASSERT_FALSE(solver.factor(kept, fixed, 2).has_value());
+      for (int round = 0; round < 3; ++round) {
+        // each entry moved by up to 30 % (the equilibration of the first factor() is kept)
+        auto move = [&](MatX& m) {
+          m = m.unaryExpr([&](double v) { return v * (1 + 0.3 * uniform(rng)); });
+        };
+        move(kept.body);
+        for (auto& blk : kept.blocks) {
+          move(blk.lower_coupling);
+          move(blk.upper_coupling);
+        }
+        ASSERT_FALSE(solver.refactor_bodies(kept).has_value()) << "round " << round;
+        const VecX b = random_vector(kept.size(), rng);
+        const VecX x = solver.solve(b);
+        const MatX m = fixed_dense(kept, fixed);
+        const VecX r = fixed_rhs(b, fixed);
+        EXPECT_LT(backward_error(m, x, r), 1e-13) << "round " << round;
+      }
+    }
+  }
+}

@@ -75,7 +75,7 @@ lines:
   t += R"(  - name: riser
     end_a: {anchor: [0, -300, -320]}
     end_b: {body: spar, point: [0, -4, -100], rotational_stiffness: 1.0e7, direction: [0, 0, -1]}
-    segments: [{type: riser, length: 420, elements: 12}]
+    segments: [{type: riser, length: 380, elements: 12}]
   - name: hose
     end_a: {body: spar, point: [5, 0, -10]}
     end_b: {body: buoy, point: [-5, 0, -5]}
