@@ -1,8 +1,15 @@
 #include "engine/build/system.hpp"
 
+#include <algorithm>
 #include <exception>
 
 namespace floatsweep::engine::build {
+
+void System::set_threads(int threads) {
+  int elements = 0;
+  for (const auto* l : lines_) elements += l->elements();
+  threads_ = elements >= kParallelLineElements ? std::max(1, threads) : 1;
+}
 
 template <typename F>
 void System::for_each_line(std::size_t first, std::size_t last, F f) const {

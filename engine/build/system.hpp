@@ -16,6 +16,11 @@
 
 namespace floatsweep::engine::build {
 
+/// Elements of all lines below which they assemble serially: an element's residual takes
+/// ~0.5 us, a fork and join of the threads a few us on an idle machine and far more on a
+/// loaded one (docs/validation.md, thread-parallel lines).
+inline constexpr int kParallelLineElements = 100;
+
 class System {
  public:
   int size() const { return static_cast<int>(dof_names_.size()); }
@@ -43,8 +48,9 @@ class System {
   /// the same, to the bit, for any number of threads.
   void assemble(const system::State& s, system::Assembly& out) const;
   /// The OpenMP threads the lines assemble and take their steps on (assemble, begin_step,
-  /// end_step); 1 (the default): serial.
-  void set_threads(int threads) { threads_ = threads < 1 ? 1 : threads; }
+  /// end_step); 1 (the default): serial. Lines with fewer than kParallelLineElements elements
+  /// in all stay serial on any number.
+  void set_threads(int threads);
   int threads() const { return threads_; }
   /// Forward the time integrator's calls to every component (system::Component); the lines'
   /// begin_step (their water kinematics) and end_step on threads() threads, each line on its
@@ -82,7 +88,7 @@ class System {
 
   std::vector<std::unique_ptr<system::Component>> components_;
   std::vector<int> line_index_;  ///< per component: its index in lines_ (its block), or -1
-  int threads_ = 1;
+  int threads_ = 1;              ///< for the lines: 1 below kParallelLineElements
   std::vector<const bodies::BodyComponent*> bodies_;
   std::vector<const connections::Spring*> springs_;
   std::vector<const lines::LineComponent*> lines_;

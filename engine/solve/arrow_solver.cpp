@@ -238,9 +238,11 @@ std::optional<int> ArrowSolver::refactor_bodies(const ArrowMatrix& a) {
   assert(a.size() == n_ && a.body_size() == nb_ && a.blocks.size() == factors_.size());
   if (nb_ == 0) return std::nullopt;
   scale_body(a);
-  // each line's couplings with its kept LU; its Schur term with them (as factor_blocks)
+  // each line's couplings with its kept LU; its Schur term with them (as factor_blocks). The
+  // work is that of a few block solves: forked only where solve() would fork.
   const int count = static_cast<int>(factors_.size());
-#pragma omp parallel for num_threads(threads_) schedule(dynamic) if (threads_ > 1 && count > 1)
+  const bool parallel = threads_ > 1 && count > 1 && solve_work_ > kParallelSolveWork;
+#pragma omp parallel for num_threads(threads_) schedule(dynamic) if (parallel)
   for (int k = 0; k < count; ++k) {
     couple_block(a.blocks[static_cast<std::size_t>(k)], static_cast<std::size_t>(k));
   }

@@ -24,9 +24,10 @@ namespace fs = floatsweep;
 
 namespace {
 
-// The OC3 spar's data-free twin (tests/engine/coupled_statics_test.cpp) on six chains of 10
-// elements in three pairs 5 degrees apart, a riser from the floor clamped to the keel, and a
-// 250 m hose to a buoy on springs 200 m away; JONSWAP sea, 40 components; 40 s at 0.1 s.
+// The OC3 spar's data-free twin (tests/engine/coupled_statics_test.cpp) on six chains of 14
+// elements (106 elements in all: above build::kParallelLineElements) in three pairs 5 degrees
+// apart, a riser from the floor clamped to the keel, and a 250 m hose to a buoy on springs 200 m
+// away; JONSWAP sea, 40 components; 40 s at 0.1 s.
 std::string coupled_case() {
   std::string t = R"(floatsweep: 1
 name: threads
@@ -67,7 +68,7 @@ lines:
     std::snprintf(buf, sizeof buf,
                   "  - name: chain%d\n    end_a: {anchor: [%.6f, %.6f, -320]}\n"
                   "    end_b: {body: spar, point: [%.6f, %.6f, -70]}\n"
-                  "    segments: [{type: chain, length: 902.2, elements: 10}]\n",
+                  "    segments: [{type: chain, length: 902.2, elements: 14}]\n",
                   k + 1, 853.87 * std::cos(a), 853.87 * std::sin(a), 5.2 * std::cos(a),
                   5.2 * std::sin(a));
     t += buf;
@@ -106,6 +107,8 @@ TEST(Threads, OneAndTwoThreadsGiveTheSameBits) {
   ASSERT_FALSE(one->run.failure) << one->run.failure->what();
   ASSERT_FALSE(two->run.failure) << two->run.failure->what();
   ASSERT_EQ(one->run.steps, 400);
+  EXPECT_EQ(one->sys.threads(), 1);
+  ASSERT_EQ(two->sys.threads(), 2);  // the lines did assemble on two threads
   EXPECT_EQ(one->run.steps, two->run.steps);
   EXPECT_EQ(one->run.newton_iterations, two->run.newton_iterations);
   EXPECT_EQ(one->run.factorisations, two->run.factorisations);
