@@ -134,6 +134,18 @@ double LineComponent::magnitude(int k) const {
   return std::max(1.0, std::abs(v));
 }
 
+std::vector<int> LineComponent::coupled_rows() const {
+  std::vector<int> rows;
+  for (const int node : {0, elements()}) {
+    for (int i = 0; i < 3; ++i) {
+      rows.push_back(Layout::position(node, i));
+      rows.push_back(Layout::tangent(node, i));
+    }
+  }
+  std::sort(rows.begin(), rows.end());
+  return rows;
+}
+
 std::string LineComponent::unknown_name(int k) const {
   return Layout::name(k);
 }
@@ -190,6 +202,7 @@ LineComponent::Target LineComponent::target(const LineEndTarget& e, const core::
 void LineComponent::assemble_end(const LineEndTarget& e, const core::Vec3& r_ref, int node,
                                  double k, const system::State& s, system::Assembly& out) const {
   const Target t = target(e, r_ref, s.q, s.t_s, s.ramp, s.statics);
+  const auto k_blk = static_cast<std::size_t>(block_index(out));
   auto local = [node](int i) { return Layout::position(node, i); };
   const core::Vec3 r = node_vector(s.q, node, 0);  // relative to r_ref
   // f: the spring's pull on the attachment; the node gets -f, hence the residual +f
@@ -203,20 +216,25 @@ void LineComponent::assemble_end(const LineEndTarget& e, const core::Vec3& r_ref
     // (bodies::point_force_yardstick), and by the line's reference tension as well, as the
     // line's own rows are: the end spring carries nothing at the catenary start, where its
     // node sits on the point, and a body row that only the line acts on needs a yardstick.
+    // Through the line's share of the mount's rows (system::BodyShare: lines assemble in
+    // parallel).
     const bodies::Mount m = e.mount();
+    system::BodyShare::Part& body =
+        out.body_share(k_blk).at(m.body_offset, m.turret_offset ? *m.turret_offset : -1);
     const Eigen::Matrix<double, 7, 1> gf = t.g.transpose() * f;
     const Eigen::Matrix<double, 7, 1> yard =
         bodies::mount_force_yardstick(t.pose, e.point_m, f) +
         bodies::mount_force_yardstick(t.pose, e.point_m, core::Vec3(t_ref_, 0.0, 0.0));
     for (int c = 0; c < m.columns(); ++c) {
-      out.residual(m.column(c)) -= gf(c);
-      out.scale(m.column(c)) += yard(c);
+      body.residual(c) -= gf(c);
+      body.scale(c) += yard(c);
     }
   }
-  const auto k_blk = static_cast<std::size_t>(block_index(out));
+  solve::ArrowBlock& blk = out.K.blocks[k_blk];
   if (out.block_tangent(k_blk)) {
-    solve::ArrowBlock& blk = out.K.blocks[k_blk];
     for (int i = 0; i < 3; ++i) blk.band(local(i), local(i)) += k;
+  }
+  if (out.coupling_tangent(k_blk)) {
     if (t.on_body) {
       const bodies::Mount m = e.mount();
       for (int i = 0; i < 3; ++i) {
@@ -229,17 +247,15 @@ void LineComponent::assemble_end(const LineEndTarget& e, const core::Vec3& r_ref
   }
   if (!t.on_body || !out.body_tangent()) return;
   add_mount_block(e.mount(),
-                  k * t.g.transpose() * t.g - bodies::mount_hessian(t.pose, e.point_m, f), out);
+                  k * t.g.transpose() * t.g - bodies::mount_hessian(t.pose, e.point_m, f),
+                  out.body_share(k_blk));
 }
 
 void LineComponent::add_mount_block(const bodies::Mount& m, const bodies::MountHessian& h,
-                                    system::Assembly& out) {
-  if (!m.turret_offset) {
-    out.K.body.block<6, 6>(m.body_offset, m.body_offset) += h.topLeftCorner<6, 6>();
-    return;
-  }
-  for (int i = 0; i < 7; ++i)
-    for (int j = 0; j < 7; ++j) out.K.body(m.column(i), m.column(j)) += h(i, j);
+                                    system::BodyShare& share) {
+  system::BodyShare::Part& body = share.at(m.body_offset, m.turret_offset ? *m.turret_offset : -1);
+  const int n = m.columns();
+  body.stiffness.topLeftCorner(n, n) += h.topLeftCorner(n, n);
 }
 
 int LineComponent::block_index(const system::Assembly& out) const {
@@ -381,22 +397,26 @@ void LineComponent::assemble_end_rotation(const LineEndTarget& e, int node, cons
     out.residual(offset_ + local(i)) += g(i);
     out.scale(offset_ + local(i)) += std::abs(g(i));
   }
+  const auto k_blk = static_cast<std::size_t>(block_index(out));
   if (pose) {
     // each angle's term of -J_d^T f is at most |f| (|d| = 1)
     const bodies::Mount m = e.mount();
+    system::BodyShare::Part& body =
+        out.body_share(k_blk).at(m.body_offset, m.turret_offset ? *m.turret_offset : -1);
     const Eigen::Matrix<double, 7, 1> gf = jd.transpose() * f;
     for (int c = 3; c < m.columns(); ++c) {
-      out.residual(m.column(c)) -= gf(c);
-      out.scale(m.column(c)) += f.norm();
+      body.residual(c) -= gf(c);
+      body.scale(c) += f.norm();
     }
   }
-  const auto k_blk = static_cast<std::size_t>(block_index(out));
+  solve::ArrowBlock& blk = out.K.blocks[k_blk];
   if (out.block_tangent(k_blk)) {
     const core::Mat3 k_tt = (kr / (len * len)) * (tau.dot(d) * p + tau * (p * d).transpose() +
                                                   (p * d) * tau.transpose());
-    solve::ArrowBlock& blk = out.K.blocks[k_blk];
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j) blk.band(local(i), local(j)) += k_tt(i, j);
+  }
+  if (out.coupling_tangent(k_blk)) {
     if (pose) {
       const bodies::MountJacobian k_tb = -(kr / len) * p * jd;  // d g / d q_body
       const bodies::Mount m = e.mount();
@@ -411,7 +431,7 @@ void LineComponent::assemble_end_rotation(const LineEndTarget& e, int node, cons
   if (!pose || !out.body_tangent()) return;
   add_mount_block(e.mount(),
                   kr * jd.transpose() * jd - bodies::mount_hessian(*pose, e.direction, f, false),
-                  out);
+                  out.body_share(k_blk));
 }
 
 void LineComponent::set_node_loads(std::vector<NodeLoad> loads) {

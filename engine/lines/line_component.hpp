@@ -88,6 +88,9 @@ class LineComponent : public system::Component {
                 const core::Vec3& start_b_m);
 
   const std::string& name() const override { return name_; }
+  /// Into the line's own block and rows; its end forces on bodies and their tangent into the
+  /// block's system::BodyShare (build::System adds the shares in line order), so that lines
+  /// assemble in parallel. Reads and writes nothing of another line's.
   void assemble(const system::State& s, system::Assembly& out) const override;
 
   /// The water around the line: the current (statics and dynamics) and the waves (dynamics,
@@ -121,6 +124,10 @@ class LineComponent : public system::Component {
 
   int offset() const { return offset_; }
   int unknowns() const { return n_; }
+  /// The line's unknowns (local, ascending) its end connections couple with the bodies: the
+  /// end nodes' positions and tangents. Its block's couplings are zero in every other row
+  /// (solve::ArrowBlock::coupled).
+  std::vector<int> coupled_rows() const;
   int elements() const { return static_cast<int>(length_.size()); }
   double reference_tension_n() const { return t_ref_; }
   /// The line's unknowns at the catenary start, in the system's (scaled) variables.
@@ -172,9 +179,10 @@ class LineComponent : public system::Component {
   void element_state(const system::State& s, int e, ElementState& st) const;
   void assemble_end(const LineEndTarget& e, const core::Vec3& r_ref, int node, double k,
                     const system::State& s, system::Assembly& out) const;
-  /// Adds h (over the mount's 6 or 7 coordinates) to the bodies' block of K.
+  /// Adds h (over the mount's 6 or 7 coordinates) to the line's share of the bodies' block
+  /// of K (system::BodyShare).
   static void add_mount_block(const bodies::Mount& m, const bodies::MountHessian& h,
-                              system::Assembly& out);
+                              system::BodyShare& share);
   /// The rotational end spring of e at node `node`, if it has one.
   void assemble_end_rotation(const LineEndTarget& e, int node, const system::State& s,
                              system::Assembly& out) const;
