@@ -14,6 +14,7 @@
 #include <numbers>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "engine/analysis/run_case.hpp"
 #include "engine/analysis/statics.hpp"
@@ -132,6 +133,37 @@ TEST(FpsoTurret, RollAndPitchPeriodsMatchTheClosedForms) {
                 zeta);
     EXPECT_LT(rel(decay, closed), 0.005) << k.dof;
   }
+}
+
+// Surge: the period of a small decay against 2 pi sqrt((m + A11) / K11), K11 the secant
+// stiffness of the case's own offset test over the decay's amplitude (the lines' mass and
+// added mass, about 1 % of the hull's, left out).
+TEST(FpsoTurret, SurgePeriodMatchesTheOffsetStiffness) {
+  const double amplitude_m = 5.0;
+  const auto offset = example("{type: offset, body: fpso, dof: surge, offsets: [0, 5]}");
+  const auto out =
+      fs::engine::analysis::run_case(offset, fs::io::load_hydro(offset), "fpso-offset");
+  ASSERT_EQ(out.results.status, fs::core::CaseStatus::done) << out.results.error;
+  std::vector<double> force;
+  for (const auto& t : out.results.tables)
+    for (const auto& col : t.columns)
+      if (t.path == "offset" && col.name == "restoring_force") force = col.values;
+  ASSERT_EQ(force.size(), 2u);
+  const double k11 = (force[1] - force[0]) / amplitude_m;
+  const auto& b = offset.bodies.front();
+  const double closed = 2.0 * std::numbers::pi * std::sqrt((b.mass_kg + b.added_mass(0, 0)) / k11);
+  const auto c = example(
+      "{type: decay, body: fpso, dof: surge, offset: 5, duration: 3000, "
+      "time_step: 0.5}");
+  const auto decay = fs::engine::analysis::run_case(c, fs::io::load_hydro(c), "fpso-surge");
+  ASSERT_EQ(decay.results.status, fs::core::CaseStatus::done) << decay.results.error;
+  double period = 0.0;
+  for (const auto& t : decay.results.tables)
+    for (const auto& s : t.scalars)
+      if (t.path == "decay" && s.name == "mean_period") period = s.values.front();
+  std::printf("[fpso] surge K11 %.1f N/m, period %.1f s, closed form %.1f s\n", k11, period,
+              closed);
+  EXPECT_LT(rel(period, closed), 0.01);
 }
 
 // 60 s of the 3-hour hurricane bench: the hull yawed to its static heading in the wind and
