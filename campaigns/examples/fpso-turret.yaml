@@ -5,7 +5,7 @@ floatsweep: 1
 # Self-contained: no WAMIT data, no CSV. Replace the analysis for an offset test or a decay:
 #   analysis: {type: offset, body: fpso, dof: surge, offsets: [0, 10, 20, 40]}
 #   analysis: {type: decay, body: fpso, dof: roll, offset: 5, duration: 200, time_step: 0.1}
-#   analysis: {type: decay, body: fpso, dof: surge, offset: 20, duration: 1200, time_step: 0.5}
+#   analysis: {type: decay, body: fpso, dof: surge, offset: 20, duration: 3000, time_step: 0.5}
 # The 3-hour 100-year hurricane is campaigns/bench/fpso-hurricane.yaml. Checked by
 # tests/engine/fpso_turret_test.cpp (docs/validation.md, "The turret FPSO").
 #
