@@ -16,7 +16,27 @@ floatsweep: 1
 # - Current: 1.0668 m/s from the surface to 60.96 m, linear to 0.0914 m/s at 91.44 m, then
 #   0.0914 m/s to the floor; hull coefficients in fpso-current.csv on L_pp T, at half draft.
 # - Yaw free: the hull weathervanes about its turret; the static heading is where the wind's
-#   and current's yaw moments about the turret vanish.
+#   and current's yaw moments about the turret vanish: 7.05 deg. The hull starts at 7 deg
+#   (statics: 72 Newton iterations from there, 189 from 0 deg; issue 12, item 1).
+# - 13 steel catenary risers (the dissertation's tables 5.4-5.6 did not survive; these are
+#   representative, ../shared/docs/fpso-6000ft.md): on the turntable at a 4.0 m radius, at
+#   the turret point's depth, hanging off 12 deg from the vertical, with no bending stiffness
+#   (as the dissertation). For a catenary with a horizontal tangent at touchdown the hang-off
+#   angle fixes the shape whatever the weight: 2,234.2 m suspended over 1,069.8 m, plus 300 m
+#   on the floor: 2,534.2 m long, anchored 1,373.8 m from the turret axis (20 elements).
+#   Steel 7,850 kg/m^3, E 210 GPa; contents: oil 800, water 1,025, gas 180 (250 for gas
+#   injection) kg/m^3; mass and weight in water include the contents. Top tension w s / cos
+#   12 deg (catenary):
+#     scr_oil_16    16 in (0.4064 m) x 25.4 mm, oil,          4,147 kN  r01
+#     scr_export_16 16 in x 28.6 mm, gas export,               3,377 kN  r07
+#     scr_oil_12    12.75 in (0.3239 m) x 25.4 mm, oil,       3,346 kN  r03 r05 r09
+#     scr_water_10  10.75 in (0.2731 m) x 22.2 mm, water inj., 2,675 kN  r04 r10
+#     scr_gasinj_10 10.75 in x 25.4 mm, gas injection,         2,348 kN  r11
+#     scr_gas_10    10.75 in x 19.1 mm, gas production,        1,510 kN  r02 r08 r12 r13
+#     scr_gas_8     10 in (0.254 m) x 15.9 mm, gas production, 1,084 kN  r06
+#   Azimuths (deg from the bow) in the gaps between the mooring groups, unsymmetric about both
+#   axes; the last three chosen so that the risers' horizontal pulls nearly cancel (14 kN
+#   left of 6.7 MN). Drag on the outer diameter: Cd_n 1.0, Cd_t 0.01; Ca_n 1.0.
 name: bench-fpso-hurricane
 environment:
   water_depth: 1828.8
@@ -35,6 +55,20 @@ line_types:
   - {name: polyester, diameter: 0.1079, mass_per_length: 42.0, weight_in_water: 35.7,
      ea: 690.168e6, mbl: 6.421e6, cd_normal: 1.2, cd_tangential: 0.008, ca_normal: 1.0,
      ca_tangential: 0.0}
+  - {name: scr_oil_16, diameter: 0.4064, mass_per_length: 318.11, weight_in_water: 1815.71,
+     ea: 6.385e+09, cd_normal: 1.0, cd_tangential: 0.01, ca_normal: 1.0, ca_tangential: 0.0}
+  - {name: scr_export_16, diameter: 0.4064, mass_per_length: 283.71, weight_in_water: 1478.34,
+     ea: 7.128e+09, cd_normal: 1.0, cd_tangential: 0.01, ca_normal: 1.0, ca_tangential: 0.0}
+  - {name: scr_oil_12, diameter: 0.3239, mass_per_length: 233.84, weight_in_water: 1464.98,
+     ea: 5.002e+09, cd_normal: 1.0, cd_tangential: 0.01, ca_normal: 1.0, ca_tangential: 0.0}
+  - {name: scr_water_10, diameter: 0.2731, mass_per_length: 179.47, weight_in_water: 1171.19,
+     ea: 3.675e+09, cd_normal: 1.0, cd_tangential: 0.01, ca_normal: 1.0, ca_tangential: 0.0}
+  - {name: scr_gasinj_10, diameter: 0.2731, mass_per_length: 164.86, weight_in_water: 1027.94,
+     ea: 4.151e+09, cd_normal: 1.0, cd_tangential: 0.01, ca_normal: 1.0, ca_tangential: 0.0}
+  - {name: scr_gas_10, diameter: 0.2731, mass_per_length: 127.44, weight_in_water: 660.98,
+     ea: 3.201e+09, cd_normal: 1.0, cd_tangential: 0.01, ca_normal: 1.0, ca_tangential: 0.0}
+  - {name: scr_gas_8, diameter: 0.254, mass_per_length: 100.34, weight_in_water: 474.70,
+     ea: 2.498e+09, cd_normal: 1.0, cd_tangential: 0.01, ca_normal: 1.0, ca_tangential: 0.0}
 bodies:
   - name: fpso
     mass: 240.869e6
@@ -103,4 +137,56 @@ lines:
     end_a: {anchor: [143.2443, -667.4504, -1828.8]}
     end_b: {body: fpso, turret: true, point: [0.6101, -6.9734, 0.0]}
     segments: *segments
+  - name: r01  # scr_oil_16, azimuth 45 deg, top tension 4147 kN (catenary)
+    end_a: {anchor: [1056.2908, 971.4408, -1828.8]}
+    end_b: {body: fpso, turret: true, point: [2.8284, 2.8284, 0.0]}
+    segments: [{type: scr_oil_16, length: 2534.2, elements: 20}]
+  - name: r02  # scr_gas_10, azimuth 60 deg, top tension 1510 kN (catenary)
+    end_a: {anchor: [771.7624, 1189.7671, -1828.8]}
+    end_b: {body: fpso, turret: true, point: [2.0000, 3.4641, 0.0]}
+    segments: [{type: scr_gas_10, length: 2534.2, elements: 20}]
+  - name: r03  # scr_oil_12, azimuth 30 deg, top tension 3346 kN (catenary)
+    end_a: {anchor: [1274.6171, 686.9124, -1828.8]}
+    end_b: {body: fpso, turret: true, point: [3.4641, 2.0000, 0.0]}
+    segments: [{type: scr_oil_12, length: 2534.2, elements: 20}]
+  - name: r04  # scr_water_10, azimuth 120 deg, top tension 2675 kN (catenary)
+    end_a: {anchor: [-602.0624, 1189.7671, -1828.8]}
+    end_b: {body: fpso, turret: true, point: [-2.0000, 3.4641, 0.0]}
+    segments: [{type: scr_water_10, length: 2534.2, elements: 20}]
+  - name: r05  # scr_oil_12, azimuth 140 deg, top tension 3346 kN (catenary)
+    end_a: {anchor: [-967.5608, 883.0775, -1828.8]}
+    end_b: {body: fpso, turret: true, point: [-3.0642, 2.5712, 0.0]}
+    segments: [{type: scr_oil_12, length: 2534.2, elements: 20}]
+  - name: r06  # scr_gas_8, azimuth 105 deg, top tension 1084 kN (catenary)
+    end_a: {anchor: [-270.7220, 1327.0128, -1828.8]}
+    end_b: {body: fpso, turret: true, point: [-1.0353, 3.8637, 0.0]}
+    segments: [{type: scr_gas_8, length: 2534.2, elements: 20}]
+  - name: r07  # scr_export_16, azimuth 225 deg, top tension 3377 kN (catenary)
+    end_a: {anchor: [-886.5908, -971.4408, -1828.8]}
+    end_b: {body: fpso, turret: true, point: [-2.8284, -2.8284, 0.0]}
+    segments: [{type: scr_export_16, length: 2534.2, elements: 20}]
+  - name: r08  # scr_gas_10, azimuth 205 deg, top tension 1510 kN (catenary)
+    end_a: {anchor: [-1160.2581, -580.6034, -1828.8]}
+    end_b: {body: fpso, turret: true, point: [-3.6252, -1.6905, 0.0]}
+    segments: [{type: scr_gas_10, length: 2534.2, elements: 20}]
+  - name: r09  # scr_oil_12, azimuth 245 deg, top tension 3346 kN (catenary)
+    end_a: {anchor: [-495.7534, -1245.1081, -1828.8]}
+    end_b: {body: fpso, turret: true, point: [-1.6905, -3.6252, 0.0]}
+    segments: [{type: scr_oil_12, length: 2534.2, elements: 20}]
+  - name: r10  # scr_water_10, azimuth 300 deg, top tension 2675 kN (catenary)
+    end_a: {anchor: [771.7624, -1189.7671, -1828.8]}
+    end_b: {body: fpso, turret: true, point: [2.0000, -3.4641, 0.0]}
+    segments: [{type: scr_water_10, length: 2534.2, elements: 20}]
+  - name: r11  # scr_gasinj_10, azimuth 320 deg, top tension 2348 kN (catenary)
+    end_a: {anchor: [1137.2608, -883.0775, -1828.8]}
+    end_b: {body: fpso, turret: true, point: [3.0642, -2.5712, 0.0]}
+    segments: [{type: scr_gasinj_10, length: 2534.2, elements: 20}]
+  - name: r12  # scr_gas_10, azimuth 312.0 deg, top tension 1510 kN (catenary)
+    end_a: {anchor: [1004.1182, -1020.9508, -1828.8]}
+    end_b: {body: fpso, turret: true, point: [2.6765, -2.9726, 0.0]}
+    segments: [{type: scr_gas_10, length: 2534.2, elements: 20}]
+  - name: r13  # scr_gas_10, azimuth 197.0 deg, top tension 1510 kN (catenary)
+    end_a: {anchor: [-1228.9452, -401.6675, -1828.8]}
+    end_b: {body: fpso, turret: true, point: [-3.8252, -1.1695, 0.0]}
+    segments: [{type: scr_gas_10, length: 2534.2, elements: 20}]
 analysis: {type: dynamic, duration: 10800, time_step: 0.1, ramp: 100, output_interval: 0.5}

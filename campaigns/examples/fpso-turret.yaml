@@ -60,7 +60,8 @@ floatsweep: 1
 #   1,201 kN pretension there (145 m of chain on the floor); the FE statics give it within
 #   1 % (tests/engine/fpso_turret_test.cpp).
 # - Elements per line: 8 (anchor chain), 10 (polyester), 2 (top chain).
-# - Risers: the 13 steel catenary risers are not modelled yet (docs/validation.md).
+# - Risers: the 13 steel catenary risers are in campaigns/bench/fpso-hurricane.yaml only, so
+#   that the line pattern here stays symmetric (docs/validation.md).
 name: fpso-turret
 environment: {water_depth: 1828.8, water_density: 1025, gravity: 9.80665}
 line_types:

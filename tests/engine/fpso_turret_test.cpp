@@ -167,27 +167,44 @@ TEST(FpsoTurret, SurgePeriodMatchesTheOffsetStiffness) {
 }
 
 // 60 s of the 3-hour hurricane bench: the hull yawed to its static heading in the wind and
-// current, the turntable held by its lines (they do not twist with the hull), the tensions
-// under the lines' breaking loads.
+// current, the turntable held by its lines (they do not twist with the hull), the mooring
+// lines' tensions under their breaking loads, the 13 risers' mean top tensions in the
+// 900-4,400 kN the dissertation's risers span (fpso-6000ft.md).
 TEST(FpsoTurret, HurricaneRunsAMinute) {
   const auto c = shipped("bench", "fpso-hurricane.yaml",
                          "{type: dynamic, duration: 60, time_step: 0.1, ramp: 30}");
+  ASSERT_EQ(c.lines.size(), 25u);
   const auto out = fs::engine::analysis::run_case(c, fs::io::load_hydro(c), "fpso-hurricane");
   ASSERT_EQ(out.results.status, fs::core::CaseStatus::done) << out.results.error;
-  double hull_yaw = 0.0, turntable_yaw = 1.0, max_tension = 0.0;
+  double hull_yaw = 0.0, turntable_yaw = 1.0, max_mooring = 0.0;
+  double riser_low = 1e12, riser_high = 0.0;
+  int risers = 0;
   for (const auto& ch : out.results.channels) {
-    if (ch.name == "bodies/fpso/yaw") hull_yaw = ch.statistics.mean;
-    if (ch.name == "bodies/fpso/turret_yaw") turntable_yaw = std::abs(ch.statistics.mean);
-    if (ch.name.find("/tension_b") != std::string::npos)
-      max_tension = std::max(max_tension, ch.statistics.max);
+    const auto& st = ch.statistics;
+    if (ch.name == "bodies/fpso/yaw") hull_yaw = st.mean;
+    if (ch.name == "bodies/fpso/turret_yaw") turntable_yaw = std::abs(st.mean);
+    if (ch.name.rfind("lines/", 0) != 0 || ch.name.find("/tension_b") == std::string::npos)
+      continue;
+    if (ch.name[6] == 'r') {  // risers r01 ... r13
+      ++risers;
+      riser_low = std::min(riser_low, st.mean);
+      riser_high = std::max(riser_high, st.mean);
+    } else {
+      max_mooring = std::max(max_mooring, st.max);
+    }
   }
-  std::printf("[fpso] hurricane minute: hull yaw %.2f deg, turntable %.4f deg, max %.0f kN\n",
-              hull_yaw * 180 / std::numbers::pi, turntable_yaw * 180 / std::numbers::pi,
-              max_tension / 1e3);
+  std::printf(
+      "[fpso] hurricane minute: hull yaw %.2f deg, turntable %.4f deg, mooring max %.0f kN, "
+      "riser means %.0f-%.0f kN\n",
+      hull_yaw * 180 / std::numbers::pi, turntable_yaw * 180 / std::numbers::pi, max_mooring / 1e3,
+      riser_low / 1e3, riser_high / 1e3);
   EXPECT_GT(std::abs(hull_yaw), 0.02);  // the hull turned (about 7 deg)
   EXPECT_LT(turntable_yaw, 0.1 * std::abs(hull_yaw));
-  EXPECT_GT(max_tension, kPretension_n);
-  EXPECT_LT(max_tension, 6.421e6);  // the polyester's MBL, the lowest of the line
+  EXPECT_GT(max_mooring, kPretension_n);
+  EXPECT_LT(max_mooring, 6.421e6);  // the polyester's MBL, the lowest of the line
+  EXPECT_EQ(risers, 13);
+  EXPECT_GT(riser_low, 900e3);
+  EXPECT_LT(riser_high, 4400e3);
 }
 
 }  // namespace
