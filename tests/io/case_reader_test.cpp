@@ -11,6 +11,7 @@
 #include <string>
 
 #include "io/text_file.hpp"
+#include "tests/io/case_text_edit.hpp"
 
 namespace floatsweep::io {
 namespace {
@@ -53,18 +54,11 @@ analysis:
 
 // kBase with the first `from` replaced by `to`.
 std::string edit(const std::string& from, const std::string& to, std::string text = kBase) {
-  const auto pos = text.find(from);
-  EXPECT_NE(pos, std::string::npos) << "test set-up: '" << from << "' not in the case";
-  if (pos != std::string::npos) text.replace(pos, from.size(), to);
-  return text;
+  return testing::replaced(std::move(text), from, to);
 }
 
-// 1-based line of the first line containing `needle`; column of `sub` within that line.
-int line_of(const std::string& text, const std::string& needle) {
-  const auto pos = text.find(needle);
-  EXPECT_NE(pos, std::string::npos) << needle;
-  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + pos, '\n'));
-}
+using testing::line_of;
+// column of `sub` within the first line containing `needle` (1-based)
 int column_of(const std::string& text, const std::string& needle, const std::string& sub) {
   const auto pos = text.find(needle);
   const auto line_start = text.rfind('\n', pos);
@@ -73,13 +67,7 @@ int column_of(const std::string& text, const std::string& needle, const std::str
 }
 
 core::InputError error_of(const std::string& text) {
-  try {
-    parse_case(text, "case.yaml", kDataDir);
-  } catch (const core::InputError& e) {
-    return e;
-  }
-  ADD_FAILURE() << "no InputError for:\n" << text;
-  return core::InputError({}, "", "");
+  return testing::case_error_of(text, kDataDir);
 }
 
 #define EXPECT_CONTAINS(haystack, needle) \
@@ -544,7 +532,8 @@ TEST(CaseReaderErrors, DecayKeysOnADynamicAnalysis) {
   EXPECT_EQ(e.where().line, line_of(text, "dof: surge"));
   EXPECT_EQ(e.where().column, 3);
   EXPECT_EQ(e.where().key_path, "analysis.dof");
-  EXPECT_CONTAINS(e.expected(), "in a dynamic analysis (body, dof and offset are for type: decay or offset)");
+  EXPECT_CONTAINS(e.expected(),
+                  "in a dynamic analysis (body, dof and offset are for type: decay or offset)");
 }
 
 TEST(CaseReaderErrors, DecayWithoutOffset) {

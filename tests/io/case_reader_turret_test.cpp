@@ -7,6 +7,7 @@
 #include <string>
 
 #include "io/case_reader.hpp"
+#include "tests/io/case_text_edit.hpp"
 
 namespace floatsweep::io {
 namespace {
@@ -37,26 +38,11 @@ analysis:
 )";
 
 std::string edit(const std::string& from, const std::string& to, std::string text = kTurret) {
-  const auto pos = text.find(from);
-  EXPECT_NE(pos, std::string::npos) << "test set-up: '" << from << "' not in the case";
-  if (pos != std::string::npos) text.replace(pos, from.size(), to);
-  return text;
+  return testing::replaced(std::move(text), from, to);
 }
-
-int line_of(const std::string& text, const std::string& needle) {
-  const auto pos = text.find(needle);
-  EXPECT_NE(pos, std::string::npos) << needle;
-  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + pos, '\n'));
-}
-
+using testing::line_of;
 core::InputError error_of(const std::string& text) {
-  try {
-    parse_case(text, "case.yaml", ".");
-  } catch (const core::InputError& e) {
-    return e;
-  }
-  ADD_FAILURE() << "no InputError for:\n" << text;
-  return core::InputError({}, "", "");
+  return testing::case_error_of(text);
 }
 
 #define EXPECT_CONTAINS(haystack, needle) \
