@@ -4,6 +4,7 @@
 #include <numbers>
 
 #include "engine/analysis/statics.hpp"
+#include "engine/bodies/turret_component.hpp"
 #include "engine/build/build_system.hpp"
 #include "io/case_reader.hpp"
 #include "io/hydro_library.hpp"
@@ -13,6 +14,15 @@
 
 namespace floatsweep::scheduler::cli {
 namespace {
+
+constexpr double kDeg = 180.0 / std::numbers::pi;
+
+// The turret on the body whose first coordinate is `offset`, if it has one.
+const engine::bodies::TurretComponent* turret_of(const engine::build::System& sys, int offset) {
+  for (const auto* t : sys.turrets())
+    if (t->hull_offset() == offset) return t;
+  return nullptr;
+}
 
 // Positions in m and degrees, as the contract reports them.
 core::Vec6 position_in_degrees(const core::VecX& q, int offset) {
@@ -35,7 +45,13 @@ int static_command(const std::string& case_path, bool json) {
       const core::Vec6 p = position_in_degrees(result.q, b->offset());
       j.key(b->name()).begin_object().key("position").begin_array();
       for (int k = 0; k < 6; ++k) j.number(p(k));
-      j.end_array().end_object();
+      j.end_array();
+      if (const auto* t = turret_of(sys, b->offset())) {
+        const double phi = result.q(t->turret_offset()) * kDeg;
+        j.key("turret").begin_object().key("turntable_yaw").number(phi);
+        j.key("bearing_angle").number(phi - p(5)).end_object();
+      }
+      j.end_object();
     }
     j.end_object().key("lines").begin_object();
     for (const auto* l : sys.lines()) {
@@ -69,6 +85,11 @@ int static_command(const std::string& case_path, bool json) {
         "  body %-16s x %10.4f m  y %10.4f m  z %10.4f m  roll %8.4f  pitch %8.4f  "
         "yaw %9.4f deg\n",
         b->name().c_str(), p(0), p(1), p(2), p(3), p(4), p(5));
+    if (const auto* t = turret_of(sys, b->offset())) {
+      const double phi = result.q(t->turret_offset()) * kDeg;
+      std::printf("  %-21s turntable yaw %9.4f deg  bearing angle %9.4f deg\n", "turret", phi,
+                  phi - p(5));
+    }
   }
   for (const auto* l : sys.lines()) {
     std::printf("  line %-16s tension_a %14.6g N  tension_b %14.6g N  suspended %10.3f m\n",

@@ -11,6 +11,7 @@ rate (numpy's derivative of the stored angle); the turntable's channels are in t
 """
 
 import json
+import math
 import os
 import sys
 import tempfile
@@ -96,6 +97,28 @@ def main():
                   "bodies/hull/turret_yaw" in text and "bodies/hull/bearing_moment" in text,
                   text[:400])
             json.loads(text)
+        # statics under a constant yaw moment: the hull turns M / K (the turret on its axis:
+        # the lines do not resist the hull's yaw), the turntable stays with its lines
+        moment, k_yaw = 5.0e6, 1.0e8
+        spath = os.path.join(tmp, "turned.yaml")
+        with open(spath, "w") as f:
+            f.write(CASE.replace("{harmonic: {amplitude: [0, 0, 0, 0, 0, 2.0e7], period: 20}}",
+                                 "{constant: [0, 0, 0, 0, 0, %g]}" % moment))
+        st = run([fs, "static", spath, "--json"])
+        check("static runs", st.returncode == 0, st.stderr)
+        if st.returncode == 0:
+            body = json.loads(st.stdout)["bodies"]["hull"]
+            yaw = body["position"][5]
+            expected = math.degrees(moment / k_yaw)
+            check("static: the hull turns M / K", abs(yaw - expected) < 1e-6 * expected,
+                  "%.9f deg against %.9f" % (yaw, expected))
+            t = body.get("turret", {})
+            check("static: the turntable stays",
+                  "turntable_yaw" in t and abs(t["turntable_yaw"]) < 1e-6, str(t))
+            check("static: bearing angle = turntable yaw - hull yaw",
+                  "bearing_angle" in t and abs(t["bearing_angle"] + yaw) < 1e-6, str(t))
+        txt = run([fs, "static", spath])
+        check("static text names the turret", "turntable yaw" in txt.stdout, txt.stdout)
     return TALLY.summary()
 
 
