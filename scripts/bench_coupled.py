@@ -6,7 +6,10 @@ lines with prescribed fairleads in the same sea, campaigns/bench/oc3-moorings-jo
 with the time split, Newton iterations and factorisations per step; the arrow solver against
 SuiteSparse's UMFPACK on the coupled system; and a many-line system (the spar on 24 copies of
 its chain spread in azimuth) on one and on two threads. Every run is measured here, the best
-of a few alternated runs (the machine is shared); never asserted by the tests."""
+of a few alternated runs (the machine is shared); never asserted by the tests. Also the
+dissertation's turret FPSO (campaigns/bench/fpso-hurricane.yaml: 12 lines and 13 risers of 20
+elements) in the 3-hour hurricane on one core, and 10 of its minutes on one and two threads;
+it needs no ../shared data."""
 
 import json
 import math
@@ -45,6 +48,7 @@ def variant(root, tmp, name, duration=None, newton=None, text=None):
         with open(os.path.join(folder, name)) as f:
             text = f.read()
     text = text.replace("../../../shared", os.path.normpath(os.path.join(folder, "../../../shared")))
+    text = re.sub(r"table: (\S+\.csv)", lambda m: "table: " + os.path.join(folder, m.group(1)), text)
     if duration is not None:
         text = re.sub(r"duration: \d+", "duration: %d" % duration, text)
     if newton:
@@ -97,8 +101,27 @@ def many_lines(root, count):
     return head + lines + tail
 
 
+def fpso(fs, root, tmp, cpu):
+    """The turret FPSO's figures: the 3-hour hurricane once on one core (it takes minutes),
+    then 10 minutes of it on one and two threads."""
+    print("Turret FPSO, 12 lines and 13 risers of 20 elements, 3-hour hurricane, dt 0.1 s, one"
+          " core (campaigns/bench/fpso-hurricane.yaml)")
+    p = run(fs, variant(root, tmp, "fpso-hurricane.yaml"), os.path.join(tmp, "fpso.h5"), 1, {cpu})
+    print("  coupled              wall %6.2f s  RTF %6.0f x (target >= 300 x)" % (p["wall_s"], rtf(p)))
+    print("                       %s" % split(p))
+    print("                       %s" % per_step(p))
+    path = variant(root, tmp, "fpso-hurricane.yaml", 600)
+    one = best(fs, {"one": path}, tmp, 1, {cpu})["one"]
+    two = best(fs, {"two": path}, tmp, 2, set(sorted(os.sched_getaffinity(0))[:2]))["two"]
+    print("  10 minutes: %.2f x the integration on 2 threads against 1 (target >= 1.7 x)"
+          % (one["integration_s"] / two["integration_s"]))
+
+
 def main():
     fs, root = sys.argv[1], sys.argv[2]
+    with tempfile.TemporaryDirectory() as tmp:
+        fpso(fs, root, tmp, min(os.sched_getaffinity(0)))
+    print()
     if not os.path.isdir(os.path.join(root, "..", "shared", "data", "hydro", "oc3_hywind_spar")):
         print("coupled benchmark skipped: ../shared/data/hydro/oc3_hywind_spar not found")
         return
