@@ -6,7 +6,7 @@ namespace floatsweep::engine::panel {
 
 MeshHydrostatics mesh_hydrostatics(const Mesh& mesh, int begin, int end) {
   // Integrands of degree <= 3 in each of u, v on a bilinear panel: 2-point Gauss is exact.
-  const double g[2] = {0.5 - 0.5 / std::sqrt(3.0), 0.5 + 0.5 / std::sqrt(3.0)};
+  const auto& g = kGauss2;
   double v = 0, mx = 0, my = 0, mz = 0;                     // V, int x dV, int y dV, int z dV
   double a = 0, ax = 0, ay = 0, axx = 0, ayy = 0, axy = 0;  // water-plane integrals
   for (int p = begin; p < end; ++p) {

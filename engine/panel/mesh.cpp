@@ -39,7 +39,7 @@ PanelGeometry panel_geometry(const Mesh& mesh, int p) {
   const auto c = mesh.corners(p);
   const PanelMap map(c);
   // 2 x 2 Gauss on the bilinear map: exact for its area and first moments
-  const double g[2] = {0.5 - 0.5 / std::sqrt(3.0), 0.5 + 0.5 / std::sqrt(3.0)};
+  const auto& g = kGauss2;
   PanelGeometry out;
   core::Vec3 area = core::Vec3::Zero(), moment = core::Vec3::Zero();
   double da_sum = 0.0;

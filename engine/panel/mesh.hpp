@@ -13,6 +13,10 @@
 
 namespace floatsweep::engine::panel {
 
+/// The 2-point Gauss-Legendre abscissae on [0, 1] (weights 1/2 each): 2 x 2 of them on a
+/// panel's bilinear map integrate exactly what is of degree <= 3 in each of u and v.
+inline constexpr std::array<double, 2> kGauss2 = {0.21132486540518711775, 0.78867513459481288225};
+
 /// One panel's four vertex indices (v[3] == v[2] for a triangle).
 using PanelIndices = std::array<int, 4>;
 

@@ -5,12 +5,6 @@
 
 namespace floatsweep::engine::panel {
 
-namespace {
-
-constexpr double kGauss[2] = {0.21132486540518711775, 0.78867513459481288225};  // 2-point
-
-}  // namespace
-
 SourceInfluence source_influence(const std::array<core::Vec3, 4>& c, const core::Vec3& x) {
   const core::Vec3 centre = 0.25 * (c[0] + c[1] + c[2] + c[3]);
   double size = 0.0;
@@ -21,8 +15,8 @@ SourceInfluence source_influence(const std::array<core::Vec3, 4>& c, const core:
   if (dist < kExactWithin * size) return exact_influence(c, x);
   const PanelMap map(c);
   SourceInfluence out;
-  for (double u : kGauss) {
-    for (double v : kGauss) {
+  for (double u : kGauss2) {
+    for (double v : kGauss2) {
       const double ds = 0.25 * map.area_vector(u, v).norm();
       const core::Vec3 d = x - map.point(u, v);
       const double r2 = d.squaredNorm(), r = std::sqrt(r2);
