@@ -5,9 +5,9 @@
 namespace floatsweep::engine::bodies {
 namespace {
 
-// Elementary rotation about axis k (0 = x, 1 = y, 2 = z) and its derivatives of order n.
-Mat3 elementary(int axis, double angle, int order) {
-  const double c = std::cos(angle), s = std::sin(angle);
+// Elementary rotation about axis k (0 = x, 1 = y, 2 = z) by the angle of cosine c and sine s,
+// and its derivatives of order n with respect to the angle.
+Mat3 elementary(int axis, double c, double s, int order) {
   // Derivatives of (c, s): order 1 -> (-s, c), order 2 -> (-c, -s).
   double cc = c, ss = s;
   if (order == 1) {
@@ -28,6 +28,10 @@ Mat3 elementary(int axis, double angle, int order) {
   return m;
 }
 
+Mat3 elementary(int axis, double angle, int order) {
+  return elementary(axis, std::cos(angle), std::sin(angle), order);
+}
+
 }  // namespace
 
 Mat3 skew(const core::Vec3& a) {
@@ -41,16 +45,16 @@ Mat3 rotation_matrix(const EulerAngles& a) {
 }
 
 RotationDerivatives rotation_derivatives(const EulerAngles& a) {
-  // Factor order in R: z (yaw, angle 2), y (pitch, angle 1), x (roll, angle 0).
+  // R = Rz(yaw) Ry(pitch) Rx(roll); e[axis][order] each factor and its derivatives, from one
+  // cosine and sine per angle (this runs at every evaluation of every mounted end).
   const std::array<double, 3> angle = {a.roll, a.pitch, a.yaw};
-  const std::array<int, 3> axis_of_factor = {2, 1, 0};  // factor f rotates about this axis
-  auto product = [&](std::array<int, 3> order) {
-    Mat3 m = Mat3::Identity();
-    for (int f = 0; f < 3; ++f) {
-      const int ax = axis_of_factor[f];
-      m = m * elementary(ax, angle[ax], order[ax]);
-    }
-    return m;
+  std::array<std::array<Mat3, 3>, 3> e;
+  for (int ax = 0; ax < 3; ++ax) {
+    const double c = std::cos(angle[ax]), s = std::sin(angle[ax]);
+    for (int order = 0; order < 3; ++order) e[ax][order] = elementary(ax, c, s, order);
+  }
+  auto product = [&](const std::array<int, 3>& order) {
+    return Mat3(e[2][order[2]] * e[1][order[1]] * e[0][order[0]]);
   };
   RotationDerivatives d;
   d.R = product({0, 0, 0});
@@ -60,11 +64,12 @@ RotationDerivatives rotation_derivatives(const EulerAngles& a) {
     d.dR[i] = product(o);
   }
   for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) {
+    for (int j = i; j < 3; ++j) {
       std::array<int, 3> o = {0, 0, 0};
       o[i] += 1;
       o[j] += 1;
       d.d2R[i][j] = product(o);
+      d.d2R[j][i] = d.d2R[i][j];
     }
   }
   return d;

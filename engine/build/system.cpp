@@ -1,7 +1,8 @@
 #include "engine/build/system.hpp"
 
 #include <algorithm>
-#include <exception>
+
+#include "engine/core/parallel.hpp"
 
 namespace floatsweep::engine::build {
 
@@ -13,19 +14,8 @@ void System::set_threads(int threads) {
 
 template <typename F>
 void System::for_each_line(std::size_t first, std::size_t last, F f) const {
-  const int count = static_cast<int>(last - first);
-  std::exception_ptr failure;
-#pragma omp parallel for num_threads(threads_) schedule(dynamic) if (threads_ > 1 && count > 1)
-  for (int k = 0; k < count; ++k) {
-    // an exception must not leave the parallel region
-    try {
-      f(first + static_cast<std::size_t>(k));
-    } catch (...) {
-#pragma omp critical(floatsweep_system_failure)
-      if (!failure) failure = std::current_exception();
-    }
-  }
-  if (failure) std::rethrow_exception(failure);
+  core::parallel_for(static_cast<int>(last - first), threads_, true,
+                     [&](int k) { f(first + static_cast<std::size_t>(k)); });
 }
 
 void System::assemble(const system::State& s, system::Assembly& out) const {

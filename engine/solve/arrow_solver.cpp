@@ -5,6 +5,7 @@
 #include <cassert>
 #include <cmath>
 
+#include "engine/core/parallel.hpp"
 #include "engine/solve/banded_lu.hpp"
 
 namespace floatsweep::engine::solve {
@@ -242,10 +243,9 @@ std::optional<int> ArrowSolver::refactor_bodies(const ArrowMatrix& a) {
   // work is that of a few block solves: forked only where solve() would fork.
   const int count = static_cast<int>(factors_.size());
   const bool parallel = threads_ > 1 && count > 1 && solve_work_ > kParallelSolveWork;
-#pragma omp parallel for num_threads(threads_) schedule(dynamic) if (parallel)
-  for (int k = 0; k < count; ++k) {
+  core::parallel_for(count, threads_, parallel, [&](int k) {
     couple_block(a.blocks[static_cast<std::size_t>(k)], static_cast<std::size_t>(k));
-  }
+  });
   return factor_schur();
 }
 
@@ -272,11 +272,10 @@ std::optional<int> ArrowSolver::factor_blocks(const ArrowMatrix& a,
   }
   const std::vector<int>& todo = todo_;
   const int count = static_cast<int>(todo.size());
-#pragma omp parallel for num_threads(threads_) schedule(dynamic) if (threads_ > 1 && count > 1)
-  for (int q = 0; q < count; ++q) {
+  core::parallel_for(count, threads_, true, [&](int q) {
     const auto k = static_cast<std::size_t>(todo[static_cast<std::size_t>(q)]);
     factor_block(a.blocks[k], k);
-  }
+  });
   solve_work_ = 0.0;
   for (const int k : todo) {
     if (factors_[static_cast<std::size_t>(k)].failure >= 0)
@@ -320,12 +319,11 @@ core::VecX ArrowSolver::solve(const core::VecX& b) const {
   // y_k = A_k^-1 r_k
   const int nblocks = static_cast<int>(factors_.size());
   const bool parallel = threads_ > 1 && nblocks > 1 && solve_work_ > kParallelSolveWork;
-#pragma omp parallel for num_threads(threads_) schedule(dynamic) if (parallel)
-  for (int k = 0; k < nblocks; ++k) {
+  core::parallel_for(nblocks, threads_, parallel, [&](int k) {
     const BlockFactor& f = factors_[static_cast<std::size_t>(k)];
     banded_lu_solve(f.lu, f.pivots, x.data() + shape_[static_cast<std::size_t>(k)].offset, 0,
                     &f.aids);
-  }
+  });
 
   if (nb_ > 0) {
     // x_b = S^-1 (r_b - sum_k U_k y_k), in place.
@@ -350,8 +348,7 @@ core::VecX ArrowSolver::solve(const core::VecX& b) const {
     schur_.matrixLU().triangularView<Eigen::Upper>().solveInPlace(xb);
 
     // x_k = y_k - (A_k^-1 L_k) x_b
-#pragma omp parallel for num_threads(threads_) schedule(dynamic) if (parallel)
-    for (int k = 0; k < nblocks; ++k) {
+    core::parallel_for(nblocks, threads_, parallel, [&](int k) {
       const BlockFactor& f = factors_[static_cast<std::size_t>(k)];
       const int n = f.lu.size();
       auto xk = x.segment(shape_[static_cast<std::size_t>(k)].offset, n);
@@ -359,7 +356,7 @@ core::VecX ArrowSolver::solve(const core::VecX& b) const {
         const double xc = x(c);
         if (xc != 0.0) xk -= f.inv_lower.col(c) * xc;
       }
-    }
+    });
   }
 
   for (int i = 0; i < n_; ++i) x(i) = fixed_[static_cast<std::size_t>(i)] ? 0.0 : scale_(i) * x(i);
