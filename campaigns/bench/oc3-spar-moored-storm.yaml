@@ -24,7 +24,7 @@ bodies:
     mass: 8066048
     displaced_volume: 8029.21
     cog: [0, 0, -78.0]
-    inertia: [[1.892e10, 0, 0], [0, 1.892e10, 0], [0, 0, 1.6423e8]]
+    inertia: [[1.892e10, 0, 0], [0, 1.892e10, 0], [0, 0, 1.8913e8]]
     hydrostatics: wamit
     stiffness: [0, 0, 0, 0, 0, 9.834e7]
     damping: {linear: [1.0e5, 1.0e5, 1.3e5, 0, 0, 1.3e7]}

@@ -9,10 +9,13 @@ floatsweep: 1
 #   78.0 m below the still-water line, from the parts (platform 7,466,330 kg at -89.9155 m,
 #   tower 249,718 kg at +43.4 m, nacelle 240,000 kg at +89.35 m, rotor 110,000 kg at +90 m).
 #   Roll and pitch inertia about that cog are approximate (the platform's 4.22923e9 kg m^2
-#   moved to it, the tower as a uniform 77.6 m rod, the rotor-nacelle as points); yaw is the
-#   platform's alone (without the turbine's, which the report's yaw frequency of 0.1210 Hz
-#   includes: this model's yaw decay gives 0.130 Hz). Statics do not use them; the surge,
-#   heave and pitch decays come within 1.5 % of the report (tests/engine/coupled_oc3_test.cpp).
+#   moved to it, the tower as a uniform 77.6 m rod, the rotor-nacelle as points). Yaw about
+#   the centreline, 1.8913e8 kg m^2: the platform's 1.6423e8 and the NREL 5-MW turbine's
+#   (Jonkman et al. 2009, NREL/TP-500-38060): the rotor about a diameter, half its polar
+#   3 x 11,776,047 (blades) = 1.766e7; the nacelle's yaw inertia 2.608e6; hub 56,780 kg and
+#   blades 3 x 17,740 kg at the 5.0191 m overhang, 1.43e6 and 1.34e6; the tower as a thin tube
+#   of 2.6 m mean radius, 1.7e6 (approximate). Statics do not use them; the surge, heave,
+#   pitch and yaw decays come within 1.5 % of the report (tests/engine/coupled_oc3_test.cpp).
 # Run an offset test or a decay by replacing the analysis, e.g.
 #   analysis: {type: offset, body: spar, dof: surge, offsets: [0, 5, 10, 20]}
 #   analysis: {type: decay, body: spar, dof: surge, offset: 10, duration: 1000, time_step: 0.1}
@@ -35,7 +38,7 @@ bodies:
     mass: 8066048
     displaced_volume: 8029.21
     cog: [0, 0, -78.0]
-    inertia: [[1.892e10, 0, 0], [0, 1.892e10, 0], [0, 0, 1.6423e8]]
+    inertia: [[1.892e10, 0, 0], [0, 1.892e10, 0], [0, 0, 1.8913e8]]
     hydrostatics: wamit
     stiffness: [0, 0, 0, 0, 0, 9.834e7]
     damping: {linear: [1.0e5, 1.0e5, 1.3e5, 0, 0, 1.3e7]}

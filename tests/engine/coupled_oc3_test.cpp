@@ -90,8 +90,7 @@ TEST(CoupledOffset, Oc3HeaveStiffnessMatchesTheReportPlusTheWaterPlane) {
 
 // The decays with lines and radiation memory: the offset DOF held while the rest finds its
 // equilibrium, then released; the report's natural frequencies (surge 0.0080, heave 0.0324,
-// pitch 0.0343 Hz). Yaw is left out: the example's yaw inertia is the platform's alone, without
-// the turbine's, which the report's 0.1210 Hz includes.
+// pitch 0.0343, yaw 0.1210 Hz); the yaw inertia with the turbine's (the example's header).
 double decay_frequency_hz(const std::string& dof, double offset, double duration_s) {
   const auto c =
       oc3_case("{type: decay, body: spar, dof: " + dof + ", offset: " + std::to_string(offset) +
@@ -112,7 +111,7 @@ TEST(CoupledDecay, Oc3PeriodsMatchTheReport) {
     double offset, duration_s, report_hz;
   };
   for (const Case& k : {Case{"surge", 10.0, 1000.0, 0.0080}, Case{"heave", 2.0, 200.0, 0.0324},
-                        Case{"pitch", 1.0, 300.0, 0.0343}}) {
+                        Case{"pitch", 1.0, 300.0, 0.0343}, Case{"yaw", 5.0, 100.0, 0.1210}}) {
     const double f = decay_frequency_hz(k.dof, k.offset, k.duration_s);
     std::printf("OC3 %s decay %.5f Hz (report %.4f)\n", k.dof, f, k.report_hz);
     EXPECT_NEAR(f, k.report_hz, 0.03 * k.report_hz) << k.dof;
