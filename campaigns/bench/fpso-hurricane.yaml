@@ -17,7 +17,7 @@ floatsweep: 1
 #   0.0914 m/s to the floor; hull coefficients in fpso-current.csv on L_pp T, at half draft.
 # - Yaw free: the hull weathervanes about its turret; the static heading is where the wind's
 #   and current's yaw moments about the turret vanish: 7.05 deg. The hull starts at 7 deg
-#   (statics: 72 Newton iterations from there, 189 from 0 deg; issue 12, item 1).
+#   (statics: 3 Newton iterations from there, 5 from 0 deg, docs/theory.md section 6).
 # - 13 steel catenary risers (the dissertation's tables 5.4-5.6 did not survive; these are
 #   representative, ../shared/docs/fpso-6000ft.md): on the turntable at a 4.0 m radius, at
 #   the turret point's depth, hanging off 12 deg from the vertical, with no bending stiffness

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <sstream>
 #include <string>
@@ -24,6 +25,9 @@ constexpr double kSmallestStep = 1e-8;
 constexpr double kNegligibleStep = 1e-10;
 // Round-off of one coordinate, in units of its value: a few roundings of double precision.
 constexpr double kCoordinateRoundOff = 4.0 * std::numeric_limits<double>::epsilon();
+// Newton iterations of the lines alone (their bodies held) at one trial point of the bodies:
+// they start from the last equilibrium moved along the step, a few iterations from theirs.
+constexpr int kRelaxIterations = 50;
 
 struct Evaluation {
   system::Assembly assembly;
@@ -124,10 +128,16 @@ void hold_neutral(const build::System& sys, const system::Assembly& a, double to
 // K^-1 to the millimetres the node is off its point.
 class DampedNewton {
  public:
-  DampedNewton(const build::System& sys, const std::vector<bool>& held, solve::SolverKind kind)
+  /// relax: brings a trial point's lines to their equilibrium for its bodies' coordinates
+  /// (false if it cannot); empty: the trial point is judged as it is.
+  using Relax = std::function<bool(core::VecX&)>;
+
+  DampedNewton(const build::System& sys, const std::vector<bool>& held, solve::SolverKind kind,
+               Relax relax = {})
       : sys_(sys),
         held_(held),
         solver_(kind),
+        relax_(std::move(relax)),
         trial_eval_{sys.make_assembly()},
         kept_eval_{sys.make_assembly()} {}
 
@@ -194,6 +204,10 @@ class DampedNewton {
   // nonlinearity allows (Deuflhard's lambda').
   bool monotone(const core::VecX& q, double lam) {
     trial_ = q - lam * dq_;
+    if (relax_ && !negligible_ && !relax_(trial_)) {
+      mu_ = 0.1 * lam;
+      return false;
+    }
     evaluate(sys_, trial_, held_, trial_eval_);
     if (!std::isfinite(trial_eval_.residual)) {
       mu_ = 0.1 * lam;
@@ -209,11 +223,25 @@ class DampedNewton {
   const build::System& sys_;
   const std::vector<bool>& held_;
   solve::LinearSolver solver_;
+  Relax relax_;
   Evaluation trial_eval_, kept_eval_;
   core::VecX dq_, dq_bar_, trial_, kept_q_, kept_bar_;
   double dq_norm_ = 0.0, last_norm_ = 0.0, lambda_ = 1.0, mu_ = 0.0;
   bool negligible_ = false;
 };
+
+}  // namespace
+
+namespace {
+
+// Whether the statics relax the lines at every trial point: bodies with a free coordinate
+// and lines on them.
+bool relaxes(const build::System& sys, const std::vector<bool>& held) {
+  if (sys.lines().empty()) return false;
+  for (int i = 0; i < sys.body_size(); ++i)
+    if (!held[static_cast<std::size_t>(i)]) return true;
+  return false;
+}
 
 }  // namespace
 
@@ -226,9 +254,34 @@ StaticResult solve_statics(const build::System& sys, const core::VecX& q_start,
   Evaluation e{sys.make_assembly()};
   evaluate(sys, q, held, e);
   hold_neutral(sys, e.assembly, options.tolerance, held, out.neutral);
+
+  // Bodies on lines: every trial point of the bodies' Newton has its lines brought to their
+  // own equilibrium first (the bodies held), so that the bodies' steps are judged on the
+  // lines' true forces, not on their linearisation along the step (docs/theory.md section 6).
+  // A line's shape is far more nonlinear in a body's offset than the body's rows are: a
+  // 56 m drift of a turret FPSO on 25 lines took 72 damped iterations without, most at a
+  // tenth of the Newton step.
+  DampedNewton::Relax relax;
+  StaticOptions inner = options;
+  if (relaxes(sys, held)) {
+    inner.max_iterations = kRelaxIterations;
+    inner.hold.clear();
+    for (int i = 0; i < sys.body_size(); ++i) inner.hold.push_back(i);
+    relax = [&sys, inner, &out](core::VecX& x) {
+      try {
+        const StaticResult r = solve_statics(sys, x, inner);
+        out.line_iterations += r.iterations;
+        x = r.q;
+        return true;
+      } catch (const core::NumericalError&) {
+        return false;
+      }
+    };
+    relax(q);  // a start the lines cannot reach is judged as it is
+  }
   evaluate(sys, q, held, e);
 
-  DampedNewton newton(sys, held, options.solver);
+  DampedNewton newton(sys, held, options.solver, relax);
   for (int it = 0; it < options.max_iterations; ++it) {
     out.history.push_back(e.residual);
     if (e.residual <= options.tolerance || at_round_off(e.assembly, q, held, options.tolerance)) {

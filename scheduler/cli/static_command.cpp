@@ -77,8 +77,10 @@ int static_command(const std::string& case_path, bool json) {
     std::cout << j.str() << '\n';
     return kOk;
   }
-  std::printf("static equilibrium of %s (%d Newton iterations)\n", c.name.c_str(),
-              result.iterations);
+  std::printf("static equilibrium of %s (%d Newton iterations", c.name.c_str(), result.iterations);
+  if (result.line_iterations > 0)
+    std::printf("; %d of the lines alone at the bodies' trial points", result.line_iterations);
+  std::printf(")\n");
   for (const auto* b : sys.bodies()) {
     const core::Vec6 p = position_in_degrees(result.q, b->offset());
     std::printf(

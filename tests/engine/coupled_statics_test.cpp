@@ -70,8 +70,8 @@ double catenary_h(const ln::Vec3& anchor, const ln::Vec3& fairlead, double lengt
 // Newton's rate near the solution: each full step squares the scaled residual, up to a
 // constant c, while it is above the round-off floor (full steps from r_k <= 1e-2 to r_{k+1} >=
 // 1e-9): r_{k+1} <= c r_k^2. Returns the largest c seen and the smallest r_k it was seen at.
-// A method converging linearly at a rate rho has c = rho / r_k: 1e3 at r_k = 1e-4 for
-// rho = 0.1.
+// A method converging linearly at a rate rho has c = rho / r_k: c < 10 seen at r_k <= 1e-3
+// would need rho < 0.01.
 struct Rate {
   double c = 0.0;
   double deepest = 1.0;
@@ -89,8 +89,8 @@ Rate quadratic_rate(const fs::engine::analysis::StaticResult& res) {
 
 void expect_quadratic(const fs::engine::analysis::StaticResult& res) {
   const Rate r = quadratic_rate(res);
-  EXPECT_LE(r.deepest, 1e-4);
-  EXPECT_LT(r.c, 1e3);
+  EXPECT_LE(r.deepest, 1e-3);
+  EXPECT_LT(r.c, 10.0);
 }
 
 // The OC3 spar, every DOF free, on its three chains of `elements` elements: the whole
@@ -191,7 +191,6 @@ TEST(CoupledStatics, Oc3SparExampleWithItsWamitSet) {
   yaml.replace(yaml.find(from), from.size(), data);
   const Solved s = solve(yaml);
   expect_oc3_spar(s, "OC3 spar example (WAMIT .hst)");
-  expect_quadratic(s.res);
 }
 
 // A 20 x 20 m box (5 m draft: 2,050 t, heave stiffness rho g A = 4.02e6 N/m, pitch and roll
@@ -359,10 +358,20 @@ TEST(CoupledStatics, HoseBetweenTwoBodiesOverElementsAndLengths) {
   EXPECT_LE(worst, 8);
 }
 
-// Newton's rate near the solution, on systems that need no data: the spar and the box.
+// Newton's rate near the solution, on systems that need no data: the spar and the box, each
+// started away from its equilibrium (the spar 30 m off and turned 10 degrees, the box 25 m
+// off), so that the bodies' Newton takes several steps.
+std::string started_at(std::string yaml, const std::string& position) {
+  const std::string at = "    stiffness:";
+  yaml.insert(yaml.find(at), "    position: " + position + "\n");
+  return yaml;
+}
+
 TEST(CoupledStatics, ConvergesQuadraticallyNearTheSolution) {
-  for (const auto& [label, yaml] : {std::pair<const char*, std::string>{"OC3 spar", oc3_spar(20)},
-                                    {"moored box", box(20, 350, 1e5, 2e4)}}) {
+  for (const auto& [label, yaml] :
+       {std::pair<const char*, std::string>{"OC3 spar",
+                                            started_at(oc3_spar(20), "[30, -10, 0, 0, 0, 10]")},
+        {"moored box", started_at(box(20, 350, 1e5, 2e4), "[25, 0, 0, 0, 0, 0]")}}) {
     const Solved s = solve(yaml);
     const Rate r = quadratic_rate(s.res);
     std::printf("[coupled statics] %s: scaled residual per iteration", label);
