@@ -29,6 +29,9 @@ struct IndexTable {
   std::vector<std::string> statuses;  ///< "done" | "failed"
   std::vector<std::string> errors;
   std::vector<double> wall_time_s;
+  /// Each row's probability (the campaign's `probability` keys, the product over the
+  /// parameters that give one, not normalised); empty when the campaign gives none.
+  std::vector<double> probability;
 
   struct Parameter {
     std::string name;  ///< the campaign's name; the dataset is named so unless reserved

@@ -58,6 +58,8 @@ IndexTable read_index_file(const std::string& path) {
   t.statuses = h5::read_strings(path, g, "status", where + "/status");
   t.errors = h5::read_strings(path, g, "error", where + "/error");
   t.wall_time_s = h5::read_doubles(path, g, "wall_time_s", where + "/wall_time_s");
+  if (h5::object_type(path, g, "probability", where + "/probability") == H5I_DATASET)
+    t.probability = h5::read_doubles(path, g, "probability", where + "/probability");
   for (const std::string& dataset : h5::read_strings(path, g, "parameters", where + "/parameters"))
     t.parameters.push_back(read_parameter(path, g, dataset));
 
@@ -72,8 +74,9 @@ IndexTable read_index_file(const std::string& path) {
   }
 
   const std::size_t rows = t.ids.size();
-  const bool rows_agree =
-      t.statuses.size() == rows && t.errors.size() == rows && t.wall_time_s.size() == rows;
+  const bool rows_agree = t.statuses.size() == rows && t.errors.size() == rows &&
+                          t.wall_time_s.size() == rows &&
+                          (t.probability.empty() || t.probability.size() == rows);
   if (!rows_agree) throw core::FileError(path, "the columns of /campaign differ in length");
   for (const auto& p : t.parameters) {
     if ((p.numeric ? p.numbers.size() : p.texts.size()) != rows)

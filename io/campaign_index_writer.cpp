@@ -59,6 +59,13 @@ void write_campaign(const std::string& path, hid_t file, const IndexTable& t) {
                            rows, "s")
              .get(),
          id.get(), 0);
+  if (!t.probability.empty()) {
+    attach(path,
+           h5::write_doubles(path, g.get(), "probability", where + "/probability", t.probability,
+                             rows, "")
+               .get(),
+           id.get(), 0);
+  }
 
   std::vector<std::string> names;
   for (const auto& p : t.parameters) {
@@ -91,8 +98,8 @@ void write_links(const std::string& path, hid_t file, const IndexTable& t) {
 }  // namespace
 
 std::string parameter_dataset_name(const std::string& name) {
-  static const std::set<std::string> reserved = {"id",          "status",     "error",
-                                                 "wall_time_s", "statistics", "parameters"};
+  static const std::set<std::string> reserved = {
+      "id", "status", "error", "wall_time_s", "statistics", "parameters", "probability", "post"};
   return reserved.count(name) ? "parameter." + name : name;
 }
 

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "engine/model/model.hpp"
+#include "io/fatigue_spec.hpp"
 #include "io/yaml_access.hpp"
 
 namespace floatsweep::io::detail {
@@ -34,6 +35,8 @@ std::string require_name(const YamlNode& node, const std::vector<std::string>& n
 model::Environment read_environment(const YamlNode& env);
 std::vector<model::HydroSet> read_hydro(const YamlNode& list, const std::string& base_dir);
 std::vector<model::LineType> read_line_types(const YamlNode& list);
+/// A line type's or connection's `fatigue` mapping.
+FatigueSpec read_fatigue(const YamlNode& f);
 std::vector<model::Body> read_bodies(const YamlNode& list, const model::Case& c,
                                      const std::string& base_dir);
 std::vector<model::AddedMassCoupling> read_added_mass_coupling(const YamlNode& list,

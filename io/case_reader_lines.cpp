@@ -258,13 +258,27 @@ model::ConnectionEnd read_connection_end(const YamlNode& e, const model::Case& c
 
 }  // namespace
 
+FatigueSpec read_fatigue(const YamlNode& f) {
+  f.expect_map("a mapping {curve, reference_breaking_strength, nominal_diameter | area}");
+  f.check_keys({"curve", "reference_breaking_strength", "nominal_diameter", "area"});
+  FatigueSpec spec;
+  spec.where = f.where();
+  spec.curve = f.required_string("curve", "a fatigue curve's name, e.g. api-2sk-studless-chain");
+  spec.reference_breaking_strength_n = f.optional_positive("reference_breaking_strength", "N");
+  if (f.has("nominal_diameter") && f.has("area"))
+    f.at("area").fail("nominal_diameter or area, not both", "both");
+  spec.nominal_diameter_m = f.optional_positive("nominal_diameter", "m, chain bar diameter");
+  spec.area_m2 = f.optional_positive("area", "m^2, nominal area");
+  return spec;
+}
+
 std::vector<model::LineType> read_line_types(const YamlNode& list) {
   std::vector<model::LineType> out;
   std::vector<std::string> names;
   for (const auto& item : list.items("a list of line types")) {
     item.expect_map("a line type {name, diameter, mass_per_length, ea, ...}");
     item.check_keys({"name", "diameter", "mass_per_length", "weight_in_water", "ea", "ei",
-                     "cd_normal", "cd_tangential", "ca_normal", "ca_tangential", "mbl"});
+                     "cd_normal", "cd_tangential", "ca_normal", "ca_tangential", "mbl", "fatigue"});
     model::LineType t;
     t.where = item.where();
     t.name = read_unique_name(item, names, "line type");
@@ -278,6 +292,8 @@ std::vector<model::LineType> read_line_types(const YamlNode& list) {
     t.ca_normal = item.non_negative_or("ca_normal", 0.0);
     t.ca_tangential = item.non_negative_or("ca_tangential", 0.0);
     t.mbl_n = item.optional_positive("mbl", "N");
+    // read for its checks; floatsweep post reads it again from the stored case
+    if (auto f = item.find("fatigue")) read_fatigue(*f);
     out.push_back(std::move(t));
   }
   return out;
@@ -297,8 +313,8 @@ std::vector<model::Connection> read_connections(const YamlNode& list, const mode
   std::vector<std::string> names;
   for (const auto& item : list.items("a list of connections")) {
     item.expect_map("a connection {name, kind, a, b, stiffness, unstretched_length}");
-    item.check_keys(
-        {"name", "kind", "a", "b", "stiffness", "unstretched_length", "tension_only", "damping"});
+    item.check_keys({"name", "kind", "a", "b", "stiffness", "unstretched_length", "tension_only",
+                     "damping", "mbl", "fatigue"});
     model::Connection k;
     k.where = item.where();
     k.name = read_unique_name(item, names, "connection");
@@ -314,6 +330,8 @@ std::vector<model::Connection> read_connections(const YamlNode& list, const mode
     k.unstretched_length_m = item.required_non_negative("unstretched_length", "m");
     k.tension_only = item.bool_or("tension_only", true);
     k.damping_n_s_m = item.non_negative_or("damping", 0.0, "N s/m");
+    item.optional_positive("mbl", "N");  // post's utilisation and T-N fatigue
+    if (auto f = item.find("fatigue")) read_fatigue(*f);
     out.push_back(std::move(k));
   }
   return out;

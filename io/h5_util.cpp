@@ -242,6 +242,34 @@ void write_file_atomically(const std::string& path, const std::function<void(hid
   sync_directory_of(path);
 }
 
+void update_file_atomically(const std::string& path, const std::function<void(hid_t)>& update) {
+  silence_error_printing();
+  const std::string temp_path = path + ".tmp-" + std::to_string(::getpid());
+  try {
+    std::error_code ec;
+    std::filesystem::copy_file(path, temp_path, std::filesystem::copy_options::overwrite_existing,
+                               ec);
+    if (ec) throw core::FileError(path, "cannot copy it to " + temp_path + ": " + ec.message());
+    {
+      PropertyList fapl{check_id(H5Pcreate(H5P_FILE_ACCESS), path, "H5Pcreate")};
+      check(H5Pset_fclose_degree(fapl.get(), H5F_CLOSE_SEMI), path, "H5Pset_fclose_degree");
+      File file{check_id(H5Fopen(temp_path.c_str(), H5F_ACC_RDWR, fapl.get()), path,
+                         "cannot open " + temp_path + " for writing")};
+      update(file.get());
+      check(H5Fflush(file.get(), H5F_SCOPE_GLOBAL), path, "cannot flush " + temp_path);
+      if (!file.close()) fail(path, "cannot close " + temp_path);
+    }
+    sync_to_disk(path, temp_path);
+    if (std::rename(temp_path.c_str(), path.c_str()) != 0) {
+      throw core::FileError(path, "cannot rename " + temp_path + " to it: " + std::strerror(errno));
+    }
+  } catch (...) {
+    std::remove(temp_path.c_str());
+    throw;
+  }
+  sync_directory_of(path);
+}
+
 // --- Reading ---------------------------------------------------------------------------
 
 std::vector<std::string> link_names(const std::string& path, hid_t group,

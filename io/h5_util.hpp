@@ -65,6 +65,12 @@ Dataset write_strings(const std::string& path, hid_t parent, const std::string& 
 /// keeps its links in creation order.
 void write_file_atomically(const std::string& path, const std::function<void(hid_t file)>& write);
 
+/// Changes an existing file crash-safely: copies PATH to PATH.tmp-<pid>, opens the copy
+/// read-write, has `update(file)` change it, flushes, closes, syncs and renames it over PATH.
+/// PATH is always either the old file or the complete new one; what `update` leaves alone
+/// keeps its bytes. On any error removes the copy and throws.
+void update_file_atomically(const std::string& path, const std::function<void(hid_t file)>& update);
+
 // --- Reading ---------------------------------------------------------------------------
 
 /// Names of the links in `group`, in creation order when the group tracks it (all groups

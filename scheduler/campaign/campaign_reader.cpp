@@ -162,13 +162,26 @@ void read_interval(const YamlNode& p_node, CampaignParameter& p) {
   p.max_where = max.where();
 }
 
+// One probability per value, each >= 0, not all 0 (post normalises the case weights).
+void read_probability(const YamlNode& list, CampaignParameter& p) {
+  const std::string what = std::to_string(p.values.size()) + " probabilities, one per value";
+  list.expect_list("a list of " + what);
+  if (list.size() != p.values.size()) list.fail(what, std::to_string(list.size()));
+  double sum = 0.0;
+  for (const YamlNode& v : list.items()) {
+    p.probability.push_back(v.as_non_negative("-"));
+    sum += p.probability.back();
+  }
+  if (!(sum > 0.0)) list.fail("probabilities that are not all 0", "all 0");
+}
+
 CampaignParameter read_parameter(const YamlNode& node, const std::string& name,
                                  const core::SourceLocation& where, CampaignDesign design,
                                  const ProtectedText& source, const std::string& original) {
   const bool lhs = design == CampaignDesign::lhs;
   node.expect_map(lhs ? "a parameter {path, min, max}"
                       : "a parameter {path, values: [...]} or {path, range: [first, last]}");
-  node.check_keys({"path", "values", "range", "min", "max"});
+  node.check_keys({"path", "values", "range", "min", "max", "probability"});
   CampaignParameter p;
   p.name = name;
   p.where = where;
@@ -179,6 +192,8 @@ CampaignParameter read_parameter(const YamlNode& node, const std::string& name,
   if (lhs) {
     for (const char* key : {"values", "range"})
       node.forbid(key, "with design: lhs (give min and max)");
+    node.forbid("probability",
+                "with design: lhs (probabilities weight the values of a grid or zip)");
     p.kind = CampaignParameter::Kind::interval;
     read_interval(node, p);
     return p;
@@ -195,6 +210,7 @@ CampaignParameter read_parameter(const YamlNode& node, const std::string& name,
     p.kind = CampaignParameter::Kind::range;
     read_range(values, p);
   }
+  if (auto prob = node.find("probability")) read_probability(*prob, p);
   return p;
 }
 

@@ -39,6 +39,9 @@ struct CampaignParameter {
   core::SourceLocation max_where;     ///< interval: its `max` value
   /// values: where each value is (parallel to `values`); range: empty.
   std::vector<core::SourceLocation> value_where;
+  /// `probability: [...]`, one per value (grid and zip; empty when not given): the
+  /// sea-state probability of each value, weighting `floatsweep post` over the campaign.
+  std::vector<double> probability;
 };
 
 /// A campaign file, read and checked.

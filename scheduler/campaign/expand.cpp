@@ -1,5 +1,7 @@
 #include "scheduler/campaign/expand.hpp"
 
+#include <cmath>
+#include <limits>
 #include <unordered_map>
 
 #include "scheduler/campaign/case_id.hpp"
@@ -31,13 +33,24 @@ std::vector<CaseSpec> expand(const CampaignSpec& spec) {
   std::vector<CaseSpec> cases;
   cases.reserve(points.size());
   std::unordered_map<std::string, std::size_t> by_id;
+  // value text -> probability, per parameter that gives them (values are unique as text)
+  std::vector<std::unordered_map<std::string, double>> probability(spec.parameters.size());
+  bool any_probability = false;
+  for (std::size_t i = 0; i < spec.parameters.size(); ++i) {
+    const auto& p = spec.parameters[i];
+    for (std::size_t v = 0; v < p.probability.size(); ++v)
+      probability[i][canonical_value(p.values[v])] = p.probability[v];
+    any_probability = any_probability || !p.probability.empty();
+  }
   for (const auto& point : points) {
     CaseSpec c;
+    c.probability = any_probability ? 1.0 : std::numeric_limits<double>::quiet_NaN();
     YAML::Node doc = YAML::Clone(spec.base);
     for (std::size_t i = 0; i < spec.parameters.size(); ++i) {
       const auto& p = spec.parameters[i];
       set_value(doc, paths[i], point[i]);
       c.parameters[p.name] = canonical_value(point[i]);
+      if (!p.probability.empty()) c.probability *= probability[i].at(c.parameters[p.name]);
       if (const auto x = numeric_value(point[i])) c.numeric.emplace_back(p.name, *x);
     }
     c.id = case_id(c.parameters);

@@ -26,6 +26,9 @@ struct CaseSpec {
   /// case_seed(campaign name, id). Not written into the case: the executor decides where
   /// it goes; the case's own seeds change only when a parameter sets them.
   std::uint64_t seed = 0;
+  /// The product of the probabilities of its values over the parameters that give them
+  /// (CampaignParameter::probability); NaN when none does. Not normalised.
+  double probability = 0.0;
 };
 
 /// Every case, in design order (design_points). Throws core::InputError at the

@@ -8,6 +8,7 @@
 
 #include "scheduler/cli/commands.hpp"
 #include "scheduler/cli/exit_codes.hpp"
+#include "scheduler/cli/post_command.hpp"
 
 namespace cli = floatsweep::scheduler::cli;
 
@@ -105,6 +106,30 @@ int main(int argc, char** argv) {
                    "Rebuild OUT.h5 at most every this many seconds (default 1)")
       ->check(CLI::NonNegativeNumber);
 
+  cli::PostArgs post;
+  auto* post_cmd =
+      app.add_subcommand("post", "Fatigue and extremes of a run's or campaign's results");
+  post_cmd->require_subcommand(1);
+  auto* fatigue_cmd = post_cmd->add_subcommand(
+      "fatigue", "Rainflow counts, Miner damage and fatigue lives of the tension channels");
+  auto* extremes_cmd = post_cmd->add_subcommand(
+      "extremes", "Most probable maxima, Gumbel fits over seeds, line utilisation");
+  for (auto* cmd : {fatigue_cmd, extremes_cmd}) {
+    cmd->add_option("results", post.results_path, "Results file (HDF5), a run's or a campaign's")
+        ->required();
+    cmd->add_flag("--json", post.json, "JSON on stdout");
+    cmd->add_option("--skip", post.options.skip_s, "Leave out the first S seconds (transient)");
+  }
+  fatigue_cmd->add_option("--curves", post.options.curves_path,
+                          "Fatigue curves file (YAML or CSV) beside the built-in ones");
+  extremes_cmd->add_option("--safety-factor", post.options.safety_factor,
+                           "Pass when MBL / extreme tension >= this factor");
+  extremes_cmd->add_option("--non-exceedance", post.options.non_exceedance,
+                           "Non-exceedance probability of the Gumbel maximum (default 0.9)");
+  extremes_cmd->add_option("--seed-parameter", post.options.seed_parameter,
+                           "The campaign parameter that is the seed (default: every parameter "
+                           "whose path ends in seed)");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -128,6 +153,10 @@ int main(int argc, char** argv) {
       }
       return cli::summary_command(summary_file, summary_json);
     });
+  }
+  if (*post_cmd) {
+    post.analysis = *fatigue_cmd ? "fatigue" : "extremes";
+    return cli::guarded([&] { return cli::post_command(post); });
   }
   if (*validate_cmd) return cli::guarded([&] { return cli::validate_command(validate_file); });
   if (*inspect_cmd) return cli::guarded([&] { return cli::hydro_inspect_command(hydro); });

@@ -79,6 +79,7 @@ IndexTable CampaignStore::table() const {
     t.statuses.push_back(r.done ? "done" : "failed");
     t.errors.push_back(r.error);
     t.wall_time_s.push_back(r.wall_time_s);
+    if (!layout_.probability.empty()) t.probability.push_back(layout_.probability[i]);
     for (std::size_t k = 0; k < layout_.parameters.size(); ++k) {
       const auto& p = layout_.parameters[k];
       if (p.numeric)

@@ -30,6 +30,8 @@ struct CampaignLayout {
   std::vector<std::string> ids;
   /// Parameters with a value for every case (numbers or texts, as IndexTable::Parameter).
   std::vector<IndexTable::Parameter> parameters;
+  /// Each case's CaseSpec::probability; empty when the campaign gives none.
+  std::vector<double> probability;
 };
 
 class CampaignStore {

@@ -1,6 +1,7 @@
 #include "scheduler/execute/executor.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include "scheduler/execute/campaign_store.hpp"
@@ -17,6 +18,8 @@ CampaignLayout layout_of(const CampaignSpec& spec, const std::vector<CaseSpec>& 
   layout.campaign_name = spec.name;
   layout.campaign_file = spec.file;
   for (const auto& c : cases) layout.ids.push_back(c.id);
+  for (const auto& c : cases)
+    if (!std::isnan(c.probability)) layout.probability.push_back(c.probability);
   for (const auto& p : spec.parameters) {
     IndexTable::Parameter column;
     column.name = p.name;
