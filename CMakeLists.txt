@@ -31,11 +31,14 @@ target_link_libraries(fftw3_dep INTERFACE ${FFTW_LIBRARY})
 find_path(SUITESPARSE_INCLUDE_DIR umfpack.h PATH_SUFFIXES suitesparse REQUIRED)
 find_library(UMFPACK_LIBRARY umfpack REQUIRED)
 find_library(AMD_LIBRARY amd REQUIRED)
+find_library(KLU_LIBRARY klu REQUIRED)
+find_library(BTF_LIBRARY btf REQUIRED)
+find_library(COLAMD_LIBRARY colamd REQUIRED)
 find_library(SUITESPARSECONFIG_LIBRARY suitesparseconfig REQUIRED)
 add_library(suitesparse_dep INTERFACE)
 target_include_directories(suitesparse_dep INTERFACE ${SUITESPARSE_INCLUDE_DIR})
-target_link_libraries(suitesparse_dep INTERFACE ${UMFPACK_LIBRARY} ${AMD_LIBRARY}
-                      ${SUITESPARSECONFIG_LIBRARY})
+target_link_libraries(suitesparse_dep INTERFACE ${UMFPACK_LIBRARY} ${KLU_LIBRARY} ${BTF_LIBRARY}
+                      ${COLAMD_LIBRARY} ${AMD_LIBRARY} ${SUITESPARSECONFIG_LIBRARY})
 
 add_library(hdf5_dep INTERFACE)
 target_include_directories(hdf5_dep INTERFACE ${HDF5_INCLUDE_DIRS})

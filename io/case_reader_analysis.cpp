@@ -159,7 +159,7 @@ model::Analysis read_analysis(const YamlNode& a, const model::Case& c) {
     an.newton_reuse_tangent = n->bool_or("reuse_tangent", true);
     an.newton_refresh_per_line = n->enum_or("refresh", {"per_line", "whole"}, 0) == 0;
     an.newton_solver =
-        static_cast<model::NewtonSolver>(n->enum_or("solver", {"arrow", "sparse_lu"}, 0));
+        static_cast<model::NewtonSolver>(n->enum_or("solver", {"arrow", "sparse_lu", "klu"}, 0));
   }
   return an;
 }

@@ -4,8 +4,9 @@ its three FE chains in the 3-hour JONSWAP storm (campaigns/bench/oc3-spar-moored
 beside its parts alone (the spar on linear springs, campaigns/bench/oc3-spar-storm.yaml; the
 lines with prescribed fairleads in the same sea, campaigns/bench/oc3-moorings-jonswap.yaml),
 with the time split, Newton iterations and factorisations per step; the arrow solver against
-SuiteSparse's UMFPACK on the coupled system; and a many-line system (the spar on 24 copies of
-its chain spread in azimuth) on one and on two threads. Every run is measured here, the best
+SuiteSparse's UMFPACK and KLU on the coupled systems (the spar's and the FPSO's); and a
+many-line system (the spar on 24 copies of its chain spread in azimuth) on one and on two
+threads. Every run is measured here, the best
 of a few alternated runs (the machine is shared); never asserted by the tests. Also the
 dissertation's turret FPSO (campaigns/bench/fpso-hurricane.yaml: 12 lines and 13 risers of 20
 elements) in the 3-hour hurricane on one core, and 10 of its minutes on one and two threads;
@@ -117,10 +118,32 @@ def fpso(fs, root, tmp, cpu):
           % (one["integration_s"] / two["integration_s"]))
 
 
+def solvers(fs, root, tmp, cpu, case, label):
+    """The arrow solver against SuiteSparse's UMFPACK and KLU on one case's Newton matrices
+    (10 simulated minutes, the same steps with each: only the linear solves differ)."""
+    print("The arrow solver against SuiteSparse's UMFPACK and KLU on %s's Newton matrices"
+          " (10 simulated minutes)" % label)
+    kinds = {"arrow": variant(root, tmp, case, 600),
+             "umfpack": variant(root, tmp, case, 600, "solver: sparse_lu"),
+             "klu": variant(root, tmp, case, 600, "solver: klu")}
+    s = best(fs, kinds, tmp, 1, {cpu})
+    for name in kinds:
+        p = s[name]
+        print("  %-8s solve %6.3f s for %d factorisations and %d solves (%.1f us per solve)"
+              % (name, p["solve_s"], p["factorisations"], p["newton_iterations"],
+                 1e6 * p["solve_s"] / p["newton_iterations"]))
+    print("  UMFPACK / arrow: %.1f x the solve time;  KLU / arrow: %.1f x"
+          % (s["umfpack"]["solve_s"] / s["arrow"]["solve_s"],
+             s["klu"]["solve_s"] / s["arrow"]["solve_s"]))
+
+
 def main():
     fs, root = sys.argv[1], sys.argv[2]
     with tempfile.TemporaryDirectory() as tmp:
         fpso(fs, root, tmp, min(os.sched_getaffinity(0)))
+        print()
+        solvers(fs, root, tmp, min(os.sched_getaffinity(0)), "fpso-hurricane.yaml",
+                "the turret FPSO")
     print()
     if not os.path.isdir(os.path.join(root, "..", "shared", "data", "hydro", "oc3_hywind_spar")):
         print("coupled benchmark skipped: ../shared/data/hydro/oc3_hywind_spar not found")
@@ -145,18 +168,7 @@ def main():
         print("                       %s" % per_step(b["lines"]))
 
         print()
-        print("The arrow solver against SuiteSparse's UMFPACK on the coupled system's Newton"
-              " matrices (10 simulated minutes)")
-        solvers = {"arrow": variant(root, tmp, "oc3-spar-moored-storm.yaml", 600),
-                   "umfpack": variant(root, tmp, "oc3-spar-moored-storm.yaml", 600,
-                                      "solver: sparse_lu")}
-        s = best(fs, solvers, tmp, 1, {cpu})
-        for name in solvers:
-            p = s[name]
-            print("  %-8s solve %6.3f s for %d factorisations and %d solves (%.1f us per solve)"
-                  % (name, p["solve_s"], p["factorisations"], p["newton_iterations"],
-                     1e6 * p["solve_s"] / p["newton_iterations"]))
-        print("  UMFPACK / arrow: %.1f x the solve time" % (s["umfpack"]["solve_s"] / s["arrow"]["solve_s"]))
+        solvers(fs, root, tmp, cpu, "oc3-spar-moored-storm.yaml", "the OC3 spar's coupled system")
 
         for count in (12, 24):
             print()

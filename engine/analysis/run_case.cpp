@@ -62,8 +62,7 @@ RunOutcome run_case(const model::Case& c, const hydro::HydroLibrary& hydro, cons
   build::System sys = build::build_system(c, hydro);
   StaticOptions sopt;
   sopt.tolerance = std::min(1e-10, c.analysis.newton_tolerance);
-  if (c.analysis.newton_solver == model::NewtonSolver::sparse_lu)
-    sopt.solver = solve::SolverKind::sparse_lu;
+  sopt.solver = solver_kind(c.analysis.newton_solver);
   out.statics = solve_statics(sys, sys.initial_q(), sopt);
   out.timing.statics_s = seconds_since(t0);
 

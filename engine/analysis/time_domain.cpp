@@ -11,6 +11,17 @@
 
 namespace floatsweep::engine::analysis {
 
+solve::SolverKind solver_kind(model::NewtonSolver s) {
+  switch (s) {
+    case model::NewtonSolver::sparse_lu:
+      return solve::SolverKind::sparse_lu;
+    case model::NewtonSolver::klu:
+      return solve::SolverKind::klu;
+    default:
+      return solve::SolverKind::arrow;
+  }
+}
+
 TimeDomainResult run_time_domain(build::System& sys, const model::Analysis& analysis,
                                  const core::VecX& q_start, Recorder& recorder,
                                  const Progress& progress) {
@@ -28,9 +39,7 @@ TimeDomainResult run_time_domain(build::System& sys, const model::Analysis& anal
   // the line blocks of the solve share the run's OpenMP threads (campaign --threads, or
   // OMP_NUM_THREADS); the result does not depend on their number
   opts.threads = omp_get_max_threads();
-  opts.solver = analysis.newton_solver == model::NewtonSolver::sparse_lu
-                    ? solve::SolverKind::sparse_lu
-                    : solve::SolverKind::arrow;
+  opts.solver = solver_kind(analysis.newton_solver);
   if (analysis.interaction == model::Interaction::iteration) {
     // Exchanging the coupling forces converges linearly, not quadratically: allow for it.
     opts.partitioned = true;

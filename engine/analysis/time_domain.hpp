@@ -9,6 +9,7 @@
 #include "engine/build/system.hpp"
 #include "engine/core/errors.hpp"
 #include "engine/model/model.hpp"
+#include "engine/solve/linear_solver.hpp"
 
 namespace floatsweep::engine::analysis {
 
@@ -29,6 +30,9 @@ struct TimeDomainResult {
 /// Integrates from q_start (at rest) to analysis.duration_s, recording every output_interval.
 /// A numerical failure ends the run: what was recorded up to it is kept, and `failure` says
 /// when and where.
+/// The linear solver the case names (analysis.newton.solver).
+solve::SolverKind solver_kind(model::NewtonSolver s);
+
 TimeDomainResult run_time_domain(build::System& sys, const model::Analysis& analysis,
                                  const core::VecX& q_start, Recorder& recorder,
                                  const Progress& progress = {});

@@ -287,7 +287,7 @@ enum class Interaction { none, iteration, combined };
 enum class WaveDrift { none, mean, newman, full_qtf };
 /// Linear solver of the Newton iterations: the arrow Gauss elimination, or SuiteSparse's
 /// general sparse LU (UMFPACK) as an independent check.
-enum class NewtonSolver { arrow, sparse_lu };
+enum class NewtonSolver { arrow, sparse_lu, klu };
 
 /// Default generalised-alpha spectral radius of a case with lines (1 without lines).
 inline constexpr double kLineRhoInfinity = 0.8;

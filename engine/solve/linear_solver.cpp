@@ -2,12 +2,14 @@
 
 #include <algorithm>
 
+#include "engine/solve/klu_solver.hpp"
 #include "engine/solve/umfpack_solver.hpp"
 
 namespace floatsweep::engine::solve {
 
 LinearSolver::LinearSolver(SolverKind kind, int threads) : kind_(kind), threads_(threads) {
   if (kind_ == SolverKind::sparse_lu) sparse_ = std::make_unique<UmfpackSolver>();
+  if (kind_ == SolverKind::klu) klu_ = std::make_unique<KluSolver>();
 }
 LinearSolver::LinearSolver(LinearSolver&&) noexcept = default;
 LinearSolver& LinearSolver::operator=(LinearSolver&&) noexcept = default;
@@ -15,8 +17,17 @@ LinearSolver::~LinearSolver() = default;
 
 std::optional<int> LinearSolver::factor(const ArrowMatrix& a, const std::vector<bool>& fixed) {
   factored_ = false;
-  auto bad =
-      kind_ == SolverKind::arrow ? arrow_.factor(a, fixed, threads_) : sparse_->factor(a, fixed);
+  std::optional<int> bad;
+  switch (kind_) {
+    case SolverKind::arrow:
+      bad = arrow_.factor(a, fixed, threads_);
+      break;
+    case SolverKind::sparse_lu:
+      bad = sparse_->factor(a, fixed);
+      break;
+    case SolverKind::klu:
+      bad = klu_->factor(a, fixed);
+  }
   factored_ = !bad;
   return bad;
 }
@@ -41,7 +52,14 @@ std::optional<int> LinearSolver::refactor_bodies(const ArrowMatrix& a,
 }
 
 core::VecX LinearSolver::solve(const core::VecX& b) const {
-  return kind_ == SolverKind::arrow ? arrow_.solve(b) : sparse_->solve(b);
+  switch (kind_) {
+    case SolverKind::sparse_lu:
+      return sparse_->solve(b);
+    case SolverKind::klu:
+      return klu_->solve(b);
+    default:
+      return arrow_.solve(b);
+  }
 }
 
 std::vector<bool> empty_rows_and_columns(const ArrowMatrix& a) {

@@ -1,7 +1,7 @@
 #pragma once
 // The linear solve of every Newton iteration, by the method the case asks for: the arrow
-// (Schur complement) Gauss elimination (default), or SuiteSparse's general sparse LU as an
-// independent check of it (`analysis.newton.solver: sparse_lu`).
+// (Schur complement) Gauss elimination (default), or SuiteSparse's general sparse LUs as an
+// independent check of it (`analysis.newton.solver: sparse_lu` for UMFPACK, `klu` for KLU).
 
 #include <memory>
 #include <optional>
@@ -13,9 +13,10 @@
 
 namespace floatsweep::engine::solve {
 
-enum class SolverKind { arrow, sparse_lu };
+enum class SolverKind { arrow, sparse_lu, klu };
 
 class UmfpackSolver;
+class KluSolver;
 
 class LinearSolver {
  public:
@@ -44,6 +45,7 @@ class LinearSolver {
   bool factored_ = false;
   ArrowSolver arrow_;
   std::unique_ptr<UmfpackSolver> sparse_;
+  std::unique_ptr<KluSolver> klu_;
 };
 
 /// Coordinates whose row and column of A are exactly zero (no term at all acts on them).

@@ -8,6 +8,7 @@
 
 #include "engine/core/types.hpp"
 #include "engine/solve/arrow_matrix.hpp"
+#include "engine/solve/sparse_form.hpp"
 
 namespace floatsweep::engine::solve {
 
@@ -27,13 +28,8 @@ class UmfpackSolver {
 
  private:
   void release();
-  Eigen::SparseMatrix<double> a_;  ///< the factorised matrix, compressed column (UMFPACK's form)
-  std::vector<bool> fixed_;
-  core::VecX scale_;  ///< equilibration by the diagonal, as the arrow solver
+  SparseForm form_;  ///< the factorised matrix
   void* numeric_ = nullptr;
 };
-
-/// The arrow matrix as a compressed sparse matrix (explicit zeros of the band dropped).
-Eigen::SparseMatrix<double> to_sparse(const ArrowMatrix& a);
 
 }  // namespace floatsweep::engine::solve

@@ -9,7 +9,7 @@ a cos(2 pi t / T) times the ramp 1/2 (1 - cos(pi t / t_ramp)) (an independent ev
 the case's own numbers) and its anchor stays put; node tensions at the ends equal the end
 tensions; utilisation is tension / MBL; the shape has no statistics; `static --json` gives
 the tension the run starts from; the same run with `newton: {solver: sparse_lu}` (SuiteSparse
-UMFPACK instead of the arrow solver) gives the same tensions; a rotational end spring's moment
+UMFPACK, or `klu`, instead of the arrow solver) gives the same tensions; a rotational end spring's moment
 is recorded; the lazy-wave example (campaigns/examples/lazy-wave-riser.yaml) runs and starts
 from a wave-shaped line.
 """
@@ -95,7 +95,7 @@ def main():
         with open(CASE) as f:
             text = f.read()
         runs = {}
-        for solver in ("arrow", "sparse_lu"):
+        for solver in ("arrow", "sparse_lu", "klu"):
             path = os.path.join(tmp, solver + ".yaml")
             with open(path, "w") as f:
                 f.write(text.replace("output_interval: 0.5}", "output_interval: 0.5, newton: "
@@ -104,10 +104,12 @@ def main():
             check("the %s run" % solver, r.returncode == 0, r.stderr)
             if r.returncode == 0:
                 runs[solver] = read(os.path.join(tmp, solver + ".h5"))
-        if len(runs) == 2:
-            a, u = runs["arrow"]["tb"], runs["sparse_lu"]["tb"]
-            diff = np.abs(u - a).max() / a.max()
-            check("arrow and UMFPACK give the same tensions", diff < 1e-9, "%.2e relative" % diff)
+        if len(runs) == 3:
+            a = runs["arrow"]["tb"]
+            for solver, label in (("sparse_lu", "UMFPACK"), ("klu", "KLU")):
+                diff = np.abs(runs[solver]["tb"] - a).max() / a.max()
+                check("arrow and %s give the same tensions" % label, diff < 1e-9,
+                      "%.2e relative" % diff)
 
         # a rotational spring at the anchor (the chain given a bending stiffness): its moment
         # is recorded at that end only, in N m, below k_r (k_r sin(angle)), and the run starts

@@ -14,6 +14,7 @@
 #include "engine/solve/arrow_solver.hpp"
 #include "engine/solve/band_matrix.hpp"
 #include "engine/solve/banded_lu.hpp"
+#include "engine/solve/klu_solver.hpp"
 #include "engine/solve/umfpack_solver.hpp"
 
 namespace {
@@ -29,6 +30,7 @@ using floatsweep::engine::solve::banded_lu_solve;
 using floatsweep::engine::solve::banded_lu_solve_many;
 using floatsweep::engine::solve::BandMatrix;
 using floatsweep::engine::solve::BandSolveAids;
+using floatsweep::engine::solve::KluSolver;
 using floatsweep::engine::solve::to_sparse;
 using floatsweep::engine::solve::UmfpackSolver;
 
@@ -337,7 +339,7 @@ double arrow_backward_error(const ArrowMatrix& a, const std::vector<bool>& fixed
   return r.cwiseAbs().maxCoeff() / m.maxCoeff();
 }
 
-// Arrow solver against UMFPACK and Eigen's dense LU on one matrix.
+// Arrow solver against UMFPACK, KLU and Eigen's dense LU on one matrix.
 void check_arrow(const ArrowMatrix& a, const std::vector<bool>& fixed, std::mt19937& rng,
                  const char* what) {
   SCOPED_TRACE(what);
@@ -351,6 +353,13 @@ void check_arrow(const ArrowMatrix& a, const std::vector<bool>& fixed, std::mt19
   ASSERT_FALSE(umf.factor(a, fixed).has_value());
   const VecX x_umf = umf.solve(b);
 
+  KluSolver klu;
+  ASSERT_FALSE(klu.factor(a, fixed).has_value());
+  const VecX x_klu = klu.solve(b);
+  // refactorised with the kept pattern and pivot order: the same solution
+  ASSERT_FALSE(klu.factor(a, fixed).has_value());
+  EXPECT_EQ((klu.solve(b) - x_klu).norm(), 0.0);
+
   const MatX m = fixed_dense(a, fixed);
   const VecX r = fixed_rhs(b, fixed);
   const Eigen::PartialPivLU<MatX> dense(m);
@@ -358,14 +367,16 @@ void check_arrow(const ArrowMatrix& a, const std::vector<bool>& fixed, std::mt19
 
   EXPECT_LT(backward_error(m, x, r), 1e-13);
   EXPECT_LT(backward_error(m, x_umf, r), 1e-13);
+  EXPECT_LT(backward_error(m, x_klu, r), 1e-13);
   EXPECT_LT(backward_error(m, x_dense, r), 1e-13);
   // The coordinates span six decades of units: compare each in its own scale.
   const VecX scale =
       m.diagonal().cwiseAbs().cwiseSqrt().unaryExpr([](double v) { return v > 0.0 ? v : 1.0; });
   const VecX xs = x.cwiseProduct(scale), ds = x_dense.cwiseProduct(scale),
-             us = x_umf.cwiseProduct(scale);
+             us = x_umf.cwiseProduct(scale), ks = x_klu.cwiseProduct(scale);
   EXPECT_LT((xs - ds).norm() / ds.norm(), 1e-9);
   EXPECT_LT((xs - us).norm() / us.norm(), 1e-9);
+  EXPECT_LT((xs - ks).norm() / ks.norm(), 1e-9);
   for (int i = 0; i < a.size(); ++i) {
     if (fixed[static_cast<std::size_t>(i)]) {
       EXPECT_EQ(x(i), 0.0) << "coordinate " << i;
@@ -429,6 +440,8 @@ TEST(SolveArrowSolver, ReportsSingularLineBlock) {
     EXPECT_EQ(arrow.factor(a, none, 2), std::optional<int>(blk.offset + 20));
     UmfpackSolver umf;
     EXPECT_EQ(umf.factor(a, none), std::optional<int>(blk.offset + 20));
+    KluSolver klu;
+    EXPECT_EQ(klu.factor(a, none), std::optional<int>(blk.offset + 20));
     // Fixing that coordinate removes the singularity.
     std::vector<bool> fixed = none;
     fixed[static_cast<std::size_t>(blk.offset + 20)] = true;
@@ -470,6 +483,8 @@ TEST(SolveArrowSolver, ReportsSingularBodyBlock) {
     EXPECT_EQ(arrow.factor(a, none), std::optional<int>(2));
     UmfpackSolver umf;
     EXPECT_EQ(umf.factor(a, none), std::optional<int>(2));
+    KluSolver klu;
+    EXPECT_EQ(klu.factor(a, none), std::optional<int>(2));
   }
   {
     // B regular, the Schur complement singular: B = C + U A^-1 L with C's coordinate 4 empty.
