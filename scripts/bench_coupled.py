@@ -76,8 +76,9 @@ def split(p):
 
 def per_step(p):
     s = p["steps"]
-    return "Newton %.2f it/step, %.3f factorisations/step (%.3f line blocks/step)" % (
-        p["newton_iterations"] / s, p["factorisations"] / s, p["line_factorisations"] / s)
+    return ("Newton %.2f it/step, %.3f factorisations/step (%.3f line blocks/step), %.2f body"
+            " refreshes/step" % (p["newton_iterations"] / s, p["factorisations"] / s,
+                                 p["line_factorisations"] / s, p.get("body_refreshes", 0) / s))
 
 
 def many_lines(root, count):

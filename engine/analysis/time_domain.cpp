@@ -76,6 +76,7 @@ TimeDomainResult run_time_domain(build::System& sys, const model::Analysis& anal
   out.newton_iterations = stepper.total_iterations();
   out.factorisations = stepper.total_factorisations();
   out.line_factorisations = stepper.total_block_factorisations();
+  out.body_refreshes = stepper.total_body_refreshes();
   out.assembly_s = stepper.assembly_seconds();
   out.solve_s = stepper.solve_seconds();
   out.kinematics_s = kinematics_clock() - kinematics_before;

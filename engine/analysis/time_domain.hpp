@@ -22,6 +22,7 @@ struct TimeDomainResult {
   long newton_iterations = 0;
   long factorisations = 0;       ///< of the Newton matrix (fewer than iterations with reuse)
   long line_factorisations = 0;  ///< line blocks factorised (a whole matrix counts them all)
+  long body_refreshes = 0;       ///< the bodies' block and couplings refactorised alone (§7)
   double assembly_s = 0.0;       ///< wall time in residual and tangent assembly, s
   double solve_s = 0.0;          ///< wall time in the linear solver, s
   double kinematics_s = 0.0;     ///< wall time evaluating the water's kinematics on lines, s

@@ -21,8 +21,8 @@ TALLY = Tally()
 check = TALLY.check
 
 KEYS = ["case", "simulated_s", "wall_s", "statics_s", "integration_s", "post_s", "write_s",
-        "steps", "newton_iterations", "factorisations", "line_factorisations", "assembly_s",
-        "solve_s", "kinematics_s", "peak_rss_kib"]
+        "steps", "newton_iterations", "factorisations", "line_factorisations", "body_refreshes",
+        "assembly_s", "solve_s", "kinematics_s", "peak_rss_kib"]
 
 
 def case(waves):
