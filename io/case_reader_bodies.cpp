@@ -240,11 +240,22 @@ model::Body read_body(const YamlNode& item, const model::Case& c, const std::str
   b.where = item.where();
   b.name = read_unique_name(item, names, "body");
   if (auto h = item.find("hydro")) {
-    h->expect_map("a mapping {set: NAME, body: N}");
-    h->check_keys({"set", "body"});
+    h->expect_map("a mapping {set: NAME, body: N, alone: NAME}");
+    h->check_keys({"set", "body", "alone"});
     b.hydro.set =
         require_name(h->at("set", "the name of a hydro set"), hydro_names(c), "hydro set");
     b.hydro.body = static_cast<int>(h->integer_or("body", 1, 1));
+    if (auto a = h->find("alone")) {
+      // the single-body data of `interaction: none`: a set's name, or {set, body}
+      if (a->is_map()) {
+        a->check_keys({"set", "body"});
+        b.hydro.alone_set =
+            require_name(a->at("set", "the name of a hydro set"), hydro_names(c), "hydro set");
+        b.hydro.alone_body = static_cast<int>(a->integer_or("body", 1, 1));
+      } else {
+        b.hydro.alone_set = require_name(*a, hydro_names(c), "hydro set");
+      }
+    }
   }
   b.mass_kg = item.required_positive("mass", "kg");
   b.cog_m = item.vec3_or("cog", core::Vec3::Zero(), "m, body axes");

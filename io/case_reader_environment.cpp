@@ -164,7 +164,7 @@ std::vector<model::HydroSet> read_hydro(const YamlNode& list, const std::string&
   std::vector<std::string> names;
   for (const auto& item : list.items("a list of hydrodynamic data sets {name, wamit}")) {
     item.expect_map("a data set {name, wamit, length_scale}");
-    item.check_keys({"name", "wamit", "length_scale", "memory"});
+    item.check_keys({"name", "wamit", "length_scale", "memory", "body_positions"});
     model::HydroSet h;
     h.where = item.where();
     h.name = read_unique_name(item, names, "hydro set");
@@ -179,6 +179,10 @@ std::vector<model::HydroSet> read_hydro(const YamlNode& list, const std::string&
     h.wamit_path = resolve_path(base_dir, path);
     h.length_scale_m = item.positive_or("length_scale", 1.0, "m, WAMIT ULEN");
     h.memory_s = item.positive_or("memory", 60.0, "s, length of the radiation memory");
+    if (auto p = item.find("body_positions")) {
+      for (const auto& row : p->items("a list of [x, y, yaw] (m, m, deg), one per body of the set"))
+        h.body_positions.push_back(row.as_vec3("m, m, deg"));
+    }
     sets.push_back(std::move(h));
   }
   return sets;

@@ -1,6 +1,9 @@
 #include "io/hydro_library.hpp"
 
+#include <cmath>
 #include <memory>
+#include <sstream>
+#include <stdexcept>
 #include <string>
 
 #include "engine/core/errors.hpp"
@@ -8,6 +11,82 @@
 
 namespace floatsweep::io {
 namespace {
+
+// How far a body may be from where its multi-body data were computed (m, deg): the
+// positions are given to the case's precision, the interaction terms change on the scale of
+// a wavelength.
+constexpr double kPositionTolerance_m = 1e-3;
+constexpr double kYawTolerance_deg = 1e-3;
+
+const model::HydroSet& set_named(const model::Case& c, const std::string& name) {
+  for (const auto& s : c.hydro)
+    if (s.name == name) return s;
+  throw std::logic_error("hydro set '" + name + "' not in the case");
+}
+
+// The single-body data of `interaction: none`: a set of one body (the reader has checked
+// the name), and needed where the body's own set holds several.
+void check_alone(const model::Case& c, const model::Body& b,
+                 const engine::hydro::HydroLibrary& library,
+                 const engine::hydro::HydroDatabase& db) {
+  core::SourceLocation at = b.where;
+  at.key_path = "bodies[" + b.name + "].hydro.alone";
+  if (b.hydro.alone_set.empty()) {
+    if (c.analysis.interaction == model::Interaction::none && db.body_count > 1) {
+      throw core::InputError(
+          at,
+          "the body's single-body data set (hydro: {set, body, alone: NAME}): interaction "
+          "'none' uses each body's coefficients computed with it alone in the water",
+          "none, and data set '" + b.hydro.set + "' holds " + std::to_string(db.body_count) +
+              " bodies");
+    }
+    return;
+  }
+  const auto found = library.find(b.hydro.alone_set);
+  if (found == library.end()) return;
+  const auto& alone = *found->second;
+  if (alone.body_count != 1 || b.hydro.alone_body != 1) {
+    throw core::InputError(at, "a data set of this body alone (one body)",
+                           "body " + std::to_string(b.hydro.alone_body) + " of '" +
+                               b.hydro.alone_set + "', which holds " +
+                               std::to_string(alone.body_count));
+  }
+  if (b.hydrostatics == model::HydrostaticsSource::wamit && !alone.hydrostatics &&
+      c.analysis.interaction == model::Interaction::none) {
+    throw core::InputError(at, "a data set with ROOT.hst for 'hydrostatics: wamit'",
+                           "no .hst in " + alone.root);
+  }
+}
+
+// A body of a multi-body set where the set says its coefficients were computed: the
+// interaction terms belong to that layout and no other (a campaign's separation would
+// otherwise keep them silently).
+void check_position(const model::Case& c, const model::Body& b,
+                    const engine::hydro::HydroDatabase& db) {
+  const model::HydroSet& set = set_named(c, b.hydro.set);
+  if (set.body_positions.empty()) return;
+  if (static_cast<int>(set.body_positions.size()) != db.body_count) {
+    core::SourceLocation at = set.where;
+    at.key_path = "hydro[" + set.name + "].body_positions";
+    throw core::InputError(at,
+                           std::to_string(db.body_count) + " positions, one per body of " + db.root,
+                           std::to_string(set.body_positions.size()));
+  }
+  const core::Vec3& p = set.body_positions[static_cast<std::size_t>(b.hydro.body - 1)];
+  const double dx = std::hypot(b.position(0) - p(0), b.position(1) - p(1));
+  const double dyaw = std::abs(b.position(5) - p(2));
+  if (dx > kPositionTolerance_m || dyaw > kYawTolerance_deg) {
+    core::SourceLocation at = b.where;
+    at.key_path = "bodies[" + b.name + "].position";
+    std::ostringstream want, got;
+    want << "the layout data set '" << set.name << "' was computed for (hydro[" << set.name
+         << "].body_positions: x " << p(0) << " m, y " << p(1) << " m, yaw " << p(2)
+         << " deg), or data computed for this layout";
+    got << "x " << b.position(0) << " m, y " << b.position(1) << " m, yaw " << b.position(5)
+        << " deg";
+    throw core::InputError(at, want.str(), got.str());
+  }
+}
 
 void check_bodies(const model::Case& c, const engine::hydro::HydroLibrary& library) {
   for (const auto& b : c.bodies) {
@@ -29,6 +108,8 @@ void check_bodies(const model::Case& c, const engine::hydro::HydroLibrary& libra
       throw core::InputError(at, "a data set with ROOT.hst for 'hydrostatics: wamit'",
                              "no .hst in " + db.root);
     }
+    check_alone(c, b, library, db);
+    if (c.analysis.interaction != model::Interaction::none) check_position(c, b, db);
   }
 }
 

@@ -92,6 +92,10 @@ struct HydroSet {
   std::string wamit_path;       ///< resolved against the case file's folder, no extension
   double length_scale_m = 1.0;  ///< WAMIT ULEN
   double memory_s = 60.0;       ///< radiation memory kept in the convolution (extension key)
+  /// Where the set's bodies were when its coefficients were computed, one per body of the
+  /// set: (x m, y m, yaw deg) in the case's frame (extension key `body_positions`); empty: not
+  /// given. A body placed elsewhere is refused: its coefficients would be another layout's.
+  std::vector<core::Vec3> body_positions;
   core::SourceLocation where;
 };
 
@@ -142,6 +146,11 @@ enum class HydrostaticsSource { none, wamit, matrix };
 struct HydroRef {
   std::string set;  ///< empty: the body has no hydrodynamic data set
   int body = 1;     ///< 1-based body index within the set
+  /// The body's single-body data set (computed with the body alone in the water), which
+  /// `interaction: none` uses (extension key `alone: NAME` or `{set: NAME, body: N}`); empty:
+  /// not given.
+  std::string alone_set;
+  int alone_body = 1;  ///< 1-based body index within alone_set
 };
 
 /// A turret (docs/theory.md section 5b): a turntable that carries the lines ending on it

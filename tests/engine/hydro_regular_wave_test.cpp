@@ -266,15 +266,15 @@ TEST(RegularWaves, Rm3TwoBodiesCombinedMatchFrequencyDomain) {
   }
 }
 
-TEST(RegularWaves, Rm3InteractionNoneDropsTheCoupling) {
+TEST(RegularWaves, Rm3InteractionIterationDropsTheCoupling) {
   if (!have(kData + "/wecsim_rm3_two_body/rm3"))
     GTEST_SKIP() << "shared data not found at " << kData;
-  // With `none` only each body's own blocks act: the spar's heave changes measurably at 8 s,
-  // so the coupling blocks really are what `combined` adds.
+  // With `iteration` only each body's own blocks of the two-body data act: the spar's heave
+  // changes measurably at 8 s, so the coupling blocks really are what `combined` adds.
   const Outcome combined = compare(rm3_case(8.0, 0.08, "combined"), 8.0, 1.0);
-  const Outcome none = compare(rm3_case(8.0, 0.08, "none"), 8.0, 1.0);
+  const Outcome none = compare(rm3_case(8.0, 0.08, "iteration"), 8.0, 1.0);
   const double c = std::abs(combined.time_domain(8)), n = std::abs(none.time_domain(8));
-  std::printf("RM3 spar heave at 8 s: combined %.5g m, none %.5g m\n", c, n);
+  std::printf("RM3 spar heave at 8 s: combined %.5g m, iteration %.5g m\n", c, n);
   EXPECT_GT(std::abs(c - n), 0.05 * c);
 }
 
