@@ -45,6 +45,8 @@ void collect(const std::string& path, hid_t group, const std::string& where,
     }
     if (type != H5I_DATASET || ends_with(rel, "/shape")) continue;
     if (h5::is_string_dataset(path, group, name, child_where)) continue;
+    // coordinates (time linked into each group, dof, node) are not recorded series
+    if (h5::is_dimension_scale(path, group, name, child_where)) continue;
     h5::Dataset d = h5::open_dataset(path, group, name, child_where);
     h5::Space space{h5::check_id(H5Dget_space(d.get()), path, "cannot inspect " + child_where)};
     const int rank = H5Sget_simple_extent_ndims(space.get());

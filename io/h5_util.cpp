@@ -1,6 +1,7 @@
 #include "io/h5_util.hpp"
 
 #include <fcntl.h>
+#include <hdf5_hl.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -224,6 +225,47 @@ Dataset write_strings(const std::string& path, hid_t parent, const std::string& 
   }
   write_string_attribute(path, dataset.get(), where, "units", "");
   return dataset;
+}
+
+Dataset write_int64s(const std::string& path, hid_t parent, const std::string& name,
+                     const std::string& where, const std::vector<std::int64_t>& values,
+                     const std::string& units) {
+  const std::string what = "cannot write dataset " + where;
+  Space space = simple_space(path, {values.size()});
+  Dataset dataset{check_id(H5Dcreate2(parent, name.c_str(), H5T_STD_I64LE, space.get(), H5P_DEFAULT,
+                                      H5P_DEFAULT, H5P_DEFAULT),
+                           path, what)};
+  if (!values.empty()) {
+    check(H5Dwrite(dataset.get(), H5T_NATIVE_INT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()),
+          path, what);
+  }
+  write_string_attribute(path, dataset.get(), where, "units", units);
+  return dataset;
+}
+
+void make_scale(const std::string& path, hid_t dataset, const std::string& where,
+                const std::string& name) {
+  check(H5DSset_scale(dataset, name.c_str()), path, "cannot make " + where + " a dimension scale");
+}
+
+void attach_scale(const std::string& path, hid_t dataset, hid_t scale, unsigned dim,
+                  const std::string& where) {
+  check(H5DSattach_scale(dataset, scale, dim), path,
+        "cannot attach a dimension scale to dimension " + std::to_string(dim) + " of " + where);
+}
+
+void link_scale(const std::string& path, hid_t scale, hid_t group, const std::string& name,
+                const std::string& where) {
+  const std::string at = where + "/" + name;
+  if (check_tri(H5Lexists(group, name.c_str(), H5P_DEFAULT), path, "cannot look up " + at)) return;
+  check(H5Lcreate_hard(scale, ".", group, name.c_str(), H5P_DEFAULT, H5P_DEFAULT), path,
+        "cannot link the dimension scale " + at);
+}
+
+bool is_dimension_scale(const std::string& path, hid_t parent, const std::string& name,
+                        const std::string& where) {
+  Dataset dataset = open_dataset(path, parent, name, where);
+  return check_tri(H5DSis_scale(dataset.get()), path, "cannot inspect " + where);
 }
 
 void write_file_atomically(const std::string& path, const std::function<void(hid_t)>& write) {

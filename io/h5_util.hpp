@@ -59,6 +59,30 @@ Dataset write_strings(const std::string& path, hid_t parent, const std::string& 
                       const std::string& where, const std::vector<std::string>& values,
                       bool scalar = false);
 
+/// A 1-D int64 dataset (node numbers, indices) with a `units` attribute.
+Dataset write_int64s(const std::string& path, hid_t parent, const std::string& name,
+                     const std::string& where, const std::vector<std::int64_t>& values,
+                     const std::string& units);
+
+// --- Dimension scales (netCDF-4's dimensions, as xarray and h5netcdf read them) ----------
+
+/// Makes 1-D `dataset` (at `where`) a dimension scale named `name`: netCDF readers see a
+/// dimension and its coordinate variable.
+void make_scale(const std::string& path, hid_t dataset, const std::string& where,
+                const std::string& name);
+/// Attaches `scale` to dimension `dim` of `dataset` (at `where`).
+void attach_scale(const std::string& path, hid_t dataset, hid_t scale, unsigned dim,
+                  const std::string& where);
+/// Links `scale` into `group` (at `where`) as `name`, unless `group` already has a link of
+/// that name: a hard link, no copy. netCDF readers open one group at a time and take a
+/// dimension's values only from a coordinate variable in that group.
+void link_scale(const std::string& path, hid_t scale, hid_t group, const std::string& name,
+                const std::string& where);
+/// Whether dataset `name` in `parent` (at `where`) is a dimension scale (a coordinate, not
+/// a recorded series): readers walking a group skip these.
+bool is_dimension_scale(const std::string& path, hid_t parent, const std::string& name,
+                        const std::string& where);
+
 /// Writes with `write(file)` into PATH.tmp-<pid>, flushes, closes, syncs it to disk and
 /// renames it over PATH (the rename is the commit): PATH is always either the old file or
 /// the complete new one. On any error removes the temp file and throws. The file's root

@@ -74,6 +74,8 @@ void collect_table(const std::string& path, hid_t group, const std::string& wher
       continue;
     }
     if (type != H5I_DATASET || column == table.index.name) continue;
+    // the index linked into a group below the table's (offset/lines/<line>/offset)
+    if (h5::is_dimension_scale(path, group, name, child_where)) continue;
     std::vector<hsize_t> dims;
     core::TableColumn c;
     c.name = column;

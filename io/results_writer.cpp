@@ -15,6 +15,7 @@
 #include "io/h5_util.hpp"
 #include "io/json_writer.hpp"
 #include "io/results_format.hpp"
+#include "io/results_writer_names.hpp"
 
 namespace floatsweep::io {
 
@@ -79,13 +80,20 @@ h5::Group ensure_groups(const Target& t, hid_t parent, const std::vector<std::st
   return current;
 }
 
-void write_scalar(const Target& t, hid_t parent, const std::string& name, const std::string& where,
-                  double value, const std::string& units) {
-  h5::write_doubles(t.path, parent, name, where + "/" + name, std::span(&value, 1), {}, units);
+void write_long_name(const Target& t, hid_t object, const std::string& where,
+                     const std::string& long_name) {
+  h5::write_string_attribute(t.path, object, where, "long_name", long_name);
 }
 
 void write_scalar(const Target& t, hid_t parent, const std::string& name, const std::string& where,
-                  std::size_t value, const std::string& units) {
+                  double value, const std::string& units, const std::string& long_name) {
+  const std::string at = where + "/" + name;
+  h5::Dataset d = h5::write_doubles(t.path, parent, name, at, std::span(&value, 1), {}, units);
+  write_long_name(t, d.get(), at, long_name);
+}
+
+void write_scalar(const Target& t, hid_t parent, const std::string& name, const std::string& where,
+                  std::size_t value, const std::string& units, const std::string& long_name) {
   const std::string path_in_file = where + "/" + name;
   const std::string what = "cannot write dataset " + path_in_file;
   const auto count = static_cast<std::int64_t>(value);
@@ -96,6 +104,25 @@ void write_scalar(const Target& t, hid_t parent, const std::string& name, const 
   h5::check(H5Dwrite(dataset.get(), H5T_NATIVE_INT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, &count),
             t.path, what);
   h5::write_string_attribute(t.path, dataset.get(), path_in_file, "units", units);
+  write_long_name(t, dataset.get(), path_in_file, long_name);
+}
+
+/// The coordinate along the columns of 2-D series `dataset` (at `where`) in `parent`: a
+/// dimension scale beside it (e.g. bodies/<body>/dof), attached to its dimension 1.
+void attach_column_dimension(const Target& t, hid_t parent, const std::string& parent_where,
+                             hid_t dataset, const std::string& where, const core::Dataset& data) {
+  const ColumnDimension dim = column_dimension(data);
+  const std::string at = parent_where + "/" + dim.name;
+  if (h5::check_tri(H5Lexists(parent, dim.name.c_str(), H5P_DEFAULT), t.path,
+                    "cannot look up " + at)) {
+    reject(t, "dataset " + where + " needs the coordinate " + at + ", which exists");
+  }
+  h5::Dataset scale = dim.numeric()
+                          ? h5::write_int64s(t.path, parent, dim.name, at, dim.numbers, dim.units)
+                          : h5::write_strings(t.path, parent, dim.name, at, dim.labels);
+  write_long_name(t, scale.get(), at, dim.long_name);
+  h5::make_scale(t.path, scale.get(), at, dim.name);
+  h5::attach_scale(t.path, dataset, scale.get(), 1, where);
 }
 
 void write_time_series(const Target& t, hid_t case_group, const std::string& case_where, hid_t time,
@@ -124,8 +151,12 @@ void write_time_series(const Target& t, hid_t case_group, const std::string& cas
                         joined_units(data.column_units), h5::Compression::when_large);
   h5::write_string_attribute(t.path, dataset.get(), where, "columns",
                              join(data.column_names, ", "));
-  h5::check(H5DSattach_scale(dataset.get(), time, 0), t.path,
-            "cannot attach the time scale to " + where);
+  write_long_name(t, dataset.get(), where, series_long_name(data.path));
+  h5::attach_scale(t.path, dataset.get(), time, 0, where);
+  h5::link_scale(t.path, time, parent.get(), "time", parent_where);
+  if (columns > 1) {
+    attach_column_dimension(t, parent.get(), parent_where, dataset.get(), where, data);
+  }
 }
 
 void write_statistics(const Target& t, hid_t statistics, const std::string& statistics_where,
@@ -139,7 +170,8 @@ void write_statistics(const Target& t, hid_t statistics, const std::string& stat
   for (const core::StatisticField& field : core::kStatisticFields) {
     const std::string name(field.name);
     const std::string units = field.in_channel_units ? channel.units : std::string(field.units);
-    std::visit([&](auto member) { write_scalar(t, g, name, where, s.*member, units); },
+    const std::string long_name = statistic_long_name(name, channel.name);
+    std::visit([&](auto member) { write_scalar(t, g, name, where, s.*member, units, long_name); },
                field.member);
   }
 }
@@ -155,10 +187,17 @@ void write_spectrum(const Target& t, hid_t spectra, const std::string& spectra_w
                   " frequencies but " + std::to_string(spectrum.density.size()) + " densities");
   }
   const std::vector<hsize_t> dims{spectrum.omega_rad_s.size()};
-  h5::write_doubles(t.path, group.get(), "frequency", where + "/frequency", spectrum.omega_rad_s,
-                    dims, "rad/s", h5::Compression::when_large);
-  h5::write_doubles(t.path, group.get(), "density", where + "/density", spectrum.density, dims,
-                    spectral_density_units(channel.units), h5::Compression::when_large);
+  h5::Dataset frequency =
+      h5::write_doubles(t.path, group.get(), "frequency", where + "/frequency",
+                        spectrum.omega_rad_s, dims, "rad/s", h5::Compression::when_large);
+  write_long_name(t, frequency.get(), where + "/frequency", "angular frequency");
+  h5::make_scale(t.path, frequency.get(), where + "/frequency", "frequency");
+  h5::Dataset density =
+      h5::write_doubles(t.path, group.get(), "density", where + "/density", spectrum.density, dims,
+                        spectral_density_units(channel.units), h5::Compression::when_large);
+  write_long_name(t, density.get(), where + "/density",
+                  "one-sided spectral density of " + channel.name);
+  h5::attach_scale(t.path, density.get(), frequency.get(), 0, where + "/density");
 }
 
 // A table (core::Table) as group `path`: its index a dimension scale, every column a 1-D
@@ -172,10 +211,11 @@ void write_table(const Target& t, hid_t case_group, const std::string& case_wher
   const hid_t g = group.get();
   const std::size_t n = table.index.values.size();
   const std::vector<hsize_t> dims{n};
-  h5::Dataset index = h5::write_doubles(t.path, g, table.index.name, where + "/" + table.index.name,
+  const std::string index_where = where + "/" + table.index.name;
+  h5::Dataset index = h5::write_doubles(t.path, g, table.index.name, index_where,
                                         table.index.values, dims, table.index.units);
-  h5::check(H5DSset_scale(index.get(), table.index.name.c_str()), t.path,
-            "cannot make " + where + "/" + table.index.name + " a dimension scale");
+  write_long_name(t, index.get(), index_where, table_long_name(table.index.name));
+  h5::make_scale(t.path, index.get(), index_where, table.index.name);
   // what a reader knows a table by: the name of its index
   h5::write_string_attribute(t.path, g, where, "table_index", table.index.name);
   for (const core::TableColumn& column : table.columns) {
@@ -187,17 +227,18 @@ void write_table(const Target& t, hid_t case_group, const std::string& case_wher
     const std::vector<std::string> names = split_path(t, column.name, "column name");
     std::string column_where = where;
     h5::Group parent = ensure_groups(t, g, names, names.size() - 1, column_where);
-    h5::Dataset d =
-        h5::write_doubles(t.path, parent.get(), names.back(), column_where + "/" + names.back(),
-                          column.values, dims, column.units);
-    if (n > 0) {
-      h5::check(H5DSattach_scale(d.get(), index.get(), 0), t.path,
-                "cannot attach the scale " + table.index.name + " to " + column_where);
-    }
+    const std::string at = column_where + "/" + names.back();
+    h5::Dataset d = h5::write_doubles(t.path, parent.get(), names.back(), at, column.values, dims,
+                                      column.units);
+    write_long_name(t, d.get(), at, table_long_name(column.name));
+    h5::attach_scale(t.path, d.get(), index.get(), 0, at);
+    // a column in a group below the table's (offset/lines/<line>/...) sees its index there
+    h5::link_scale(t.path, index.get(), parent.get(), table.index.name, column_where);
   }
   for (const core::TableColumn& scalar : table.scalars) {
     if (scalar.values.size() != 1) reject(t, "table scalar " + where + "/" + scalar.name);
-    write_scalar(t, g, scalar.name, where, scalar.values.front(), scalar.units);
+    write_scalar(t, g, scalar.name, where, scalar.values.front(), scalar.units,
+                 table_long_name(scalar.name));
   }
 }
 
@@ -214,15 +255,17 @@ void write_case(const Target& t, hid_t cases, const core::CaseResults& result) {
   h5::write_string_attribute(t.path, g, where, "error", done ? std::string() : result.error);
   h5::write_double_attribute(t.path, g, where, "wall_time_s", result.wall_time_s);
   h5::write_string_attribute(t.path, g, where, "parameters", parameters_json(result.parameters));
-  h5::write_strings(t.path, g, "input", where + "/input", {result.input_yaml}, /*scalar=*/true);
+  h5::Dataset input =
+      h5::write_strings(t.path, g, "input", where + "/input", {result.input_yaml}, /*scalar=*/true);
+  write_long_name(t, input.get(), where + "/input", "the case file as it was run (YAML)");
 
   const std::size_t nt = result.time_s.size();
   h5::Dataset time;
   if (nt > 0) {
     time = h5::write_doubles(t.path, g, "time", where + "/time", result.time_s, {nt}, "s",
                              h5::Compression::when_large);
-    h5::check(H5DSset_scale(time.get(), "time"), t.path,
-              "cannot make " + where + "/time a dimension scale");
+    write_long_name(t, time.get(), where + "/time", "time");
+    h5::make_scale(t.path, time.get(), where + "/time", "time");
   }
   for (const core::Dataset& data : result.datasets) {
     write_time_series(t, g, where, time.get(), nt, data);
@@ -257,8 +300,14 @@ void write_campaign(const Target& t, const std::vector<core::CaseResults>& cases
     ids.push_back(result.id);
     statuses.push_back(result.status == core::CaseStatus::done ? "done" : "failed");
   }
-  h5::write_strings(t.path, campaign.get(), "id", "/campaign/id", ids);
-  h5::write_strings(t.path, campaign.get(), "status", "/campaign/status", statuses);
+  h5::Dataset id = h5::write_strings(t.path, campaign.get(), "id", "/campaign/id", ids);
+  write_long_name(t, id.get(), "/campaign/id", "case id");
+  h5::Dataset status =
+      h5::write_strings(t.path, campaign.get(), "status", "/campaign/status", statuses);
+  write_long_name(t, status.get(), "/campaign/status", "case status (done or failed)");
+  // the case id as a dimension, as a campaign's index has it
+  h5::make_scale(t.path, id.get(), "/campaign/id", "id");
+  h5::attach_scale(t.path, status.get(), id.get(), 0, "/campaign/status");
 }
 
 }  // namespace

@@ -89,7 +89,8 @@ def same_cases(path_a, path_b, ids):
             for name, value in da.items():
                 if name == "input":
                     continue
-                if not np.array_equal(value, db[name], equal_nan=True):
+                floats = np.asarray(value).dtype.kind == "f"  # strings: the dof coordinate
+                if not np.array_equal(value, db[name], equal_nan=floats):
                     return "%s/%s differs" % (case_id, name)
         order_a = [text(v) for v in a["campaign/id"][()]]
         order_b = [text(v) for v in b["campaign/id"][()]]

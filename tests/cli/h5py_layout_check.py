@@ -158,8 +158,11 @@ class Checker:
 
         def visit(name, obj):
             top = name.split("/")[0]
-            if isinstance(obj, h5py.Dataset) and top not in ("statistics", "spectra") \
-                    and name not in ("input", "time"):
+            if not isinstance(obj, h5py.Dataset) or top in ("statistics", "spectra", "post") \
+                    or name in ("input", "time"):
+                return
+            # coordinates: the time linked into each group, dof, node (docs/usage.md)
+            if not h5py.h5ds.is_scale(obj.id):
                 series.append(obj)
         case.visititems(visit)
         if series and time is None:
@@ -181,8 +184,17 @@ class Checker:
             if ds.ndim == 2 and ncols == 1:
                 self.fail(ds.name, "a one-column dataset must be 1-D")
             scales = list(ds.dims[0].values()) if time is not None else []
-            if time is not None and not any(s.name == time.name for s in scales):
+            if time is not None and not any(s == time for s in scales):
                 self.fail(ds.name, "time scale not attached to dimension 0")
+            if time is not None and ds.parent.get("time") != time:
+                self.fail(ds.name, "its group does not link the case's time (for xarray)")
+            if ds.ndim == 2 and len(ds.dims[1]) != 1:
+                self.fail(ds.name, "no coordinate along its columns")
+            elif ds.ndim == 2:
+                coordinate = ds.dims[1][0]
+                if coordinate.shape != (ncols,) or "units" not in coordinate.attrs:
+                    self.fail(ds.name, "column coordinate %s of shape %s (or no units)"
+                              % (coordinate.name, coordinate.shape))
 
     def check_statistics(self, case):
         """Checks statistics/<channel>/; returns {channel: units}."""
