@@ -60,6 +60,7 @@ std::string long_name(const std::string& leaf) {
       {"weibull_shape", "shape of the Weibull fit of the peaks"},
       {"weibull_scale", "scale of the Weibull fit of the peaks"},
       {"mpm", "most probable maximum"},
+      {"upcrossings", "zero-up-crossings of the mean"},
       {"mbl", "minimum breaking load"},
       {"utilisation", "extreme tension over the minimum breaking load"},
       {"pass", "utilisation times the safety factor at most 1 (1) or not (0)"},
