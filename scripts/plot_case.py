@@ -1,12 +1,21 @@
 #!/usr/bin/python3
-"""Plots one case of a FloatSweep results file: time series and spectra, as PNG.
+"""Plots one case of a FloatSweep results file: time series, spectra, amplitude spectra and
+rainflow histograms, as PNG.
 
-Usage: /usr/bin/python3 scripts/plot_case.py OUT.h5 [-o PREFIX] [--case ID]
+Usage: /usr/bin/python3 scripts/plot_case.py OUT.h5 [-o PREFIX] [--case ID] [--skip S]
 
-Writes PREFIX_timeseries.png (one subplot per dataset and unit, e.g. the FPSO's translations
-in m and its rotations in deg) and PREFIX_spectra.png (one log-y subplot per channel group
-and unit), and prints the files written. PREFIX defaults to OUT (without .h5) + "_" + case id;
-the case defaults to the first of the campaign.
+Writes, and prints the names of:
+  PREFIX_timeseries.png  motions and tensions in time: one subplot per dataset and unit
+                         (e.g. the FPSO's translations in m, its rotations in rad);
+  PREFIX_spectra.png     the stored spectral densities, one log-y subplot per channel group
+                         and unit;
+  PREFIX_amplitude.png   amplitude spectra of the same series (2 |X_k| / N of the record after
+                         the first S seconds: a sinusoid of amplitude A shows as A), one
+                         subplot per dataset and unit;
+  PREFIX_rainflow.png    the rainflow histograms of `floatsweep post fatigue` (post/fatigue),
+                         cycles per tension range, when the case has them.
+PREFIX defaults to OUT (without .h5) + "_" + case id; the case defaults to the first of the
+campaign. OUT may be a campaign's index (the case is then read through its link).
 Exit status: 0 if something was plotted, 1 if the case has nothing to plot, 2 on bad usage
 or a file that is not a FloatSweep results file.
 """
@@ -23,20 +32,8 @@ matplotlib.use("Agg")  # no display needed; must precede pyplot
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-SKIP_IN_CASE = ("input", "time", "statistics", "spectra")
-
-
-def text(value):
-    return value.decode("utf-8") if isinstance(value, (bytes, np.bytes_)) else str(value)
-
-
-def walk(group, prefix=""):
-    """(relative path, object) for everything below group, in stored (creation) order."""
-    for name, obj in group.items():
-        path = prefix + name
-        yield path, obj
-        if isinstance(obj, h5py.Group):
-            yield from walk(obj, path + "/")
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from plot_common import after, amplitude_spectrum, series, text, walk  # noqa: E402
 
 
 def time_series_panels(case):
@@ -45,26 +42,47 @@ def time_series_panels(case):
         return []
     time = case["time"][()]
     panels = []
-    for path, ds in walk(case):
-        if path.split("/")[0] in SKIP_IN_CASE or not isinstance(ds, h5py.Dataset):
-            continue
-        values = ds[()]
-        values = values.reshape(len(values), -1)
-        ncols = values.shape[1]
-        names = text(ds.attrs.get("columns", "")).split(", ")
-        if len(names) != ncols:
-            names = ["%s[%d]" % (path, i) for i in range(ncols)]
-        units = text(ds.attrs.get("units", "")).split(", ")
-        if len(units) != ncols:
-            units = units[:1] * ncols
+    for path, columns in series(case):
         by_unit = {}
-        for col, (name, unit) in enumerate(zip(names, units)):
-            column = values[:, col]
+        for name, unit, column in columns:
             if column.size and np.all(column == column[0]):
                 continue  # a fixed DOF or an idle channel: nothing to see
             by_unit.setdefault(unit, []).append((name, column))
         for unit, lines in by_unit.items():
             panels.append(("%s [%s]" % (path, unit) if unit else path, lines, time))
+    return panels
+
+
+def amplitude_panels(series_panels, skip_s):
+    """[(title, [(label, omega, amplitude)])] of the time-series panels' records after skip_s."""
+    panels = []
+    for title, lines, time in series_panels:
+        spectra = []
+        for label, values in lines:
+            t, x = after(time, values, skip_s)
+            omega, amplitude = amplitude_spectrum(t, x)
+            if omega.size and np.any(amplitude > 0):
+                spectra.append((label, omega, amplitude))
+        if spectra:
+            panels.append((title, spectra))
+    return panels
+
+
+def rainflow_panels(case):
+    """[(channel, units, centres, widths, cycles, damage)] of post/fatigue."""
+    if "post" not in case or "fatigue" not in case["post"]:
+        return []
+    panels = []
+    for path, grp in walk(case["post"]["fatigue"]):
+        if not (isinstance(grp, h5py.Group) and "range_cycles" in grp):
+            continue
+        lower, upper = grp["range_lower"][()], grp["range_upper"][()]
+        cycles = grp["range_cycles"][()]
+        if not np.any(cycles > 0):
+            continue
+        damage = float(grp["damage"][()]) if "damage" in grp else float("nan")
+        units = text(grp["range_lower"].attrs.get("units", ""))
+        panels.append((path, units, 0.5 * (lower + upper), upper - lower, cycles, damage))
     return panels
 
 
@@ -88,6 +106,43 @@ def spectrum_panels(case):
     for (parent, unit), lines in groups.items():
         panels.append(("%s [%s]" % (parent or "spectra", unit), lines))
     return panels
+
+
+def draw_amplitude(panels, title, filename):
+    fig, axes = plt.subplots(len(panels), 1, squeeze=False, figsize=(10, 1.0 + 2.4 * len(panels)))
+    for ax, (name, lines) in zip(axes[:, 0], panels):
+        top = 0.0
+        for label, omega, amplitude in lines:
+            ax.plot(omega, amplitude, linewidth=0.9, label=label)
+            # the band that holds the response: up to where it falls below 2 % of its peak
+            live = omega[amplitude > 2e-2 * amplitude.max()]
+            top = max(top, live[-1] if live.size else 0.0)
+        if top > 0:
+            ax.set_xlim(0, min(1.5 * top, max(l[1][-1] for l in lines)))
+        ax.set_ylabel("amplitude of\n" + name, fontsize=8)
+        ax.set_xlabel("ω [rad/s]")
+        ax.grid(True, alpha=0.3)
+        ax.legend(fontsize=7, loc="upper right")
+    fig.suptitle(title + " — amplitude spectrum")
+    fig.tight_layout()
+    fig.savefig(filename, dpi=110)
+    plt.close(fig)
+
+
+def draw_rainflow(panels, title, filename):
+    fig, axes = plt.subplots(len(panels), 1, squeeze=False, figsize=(8, 1.2 + 2.4 * len(panels)))
+    for ax, (channel, units, centres, widths, cycles, damage) in zip(axes[:, 0], panels):
+        ax.bar(centres, cycles, width=widths, color="C0", edgecolor="C1", linewidth=0.5)
+        ax.set_yscale("log")
+        ax.set_xlabel("range of %s [%s]" % (channel, units))
+        ax.set_ylabel("cycles")
+        shown = "" if np.isnan(damage) else ", Miner damage %.3g" % damage
+        ax.set_title("%s%s" % (channel, shown), fontsize=9)
+        ax.grid(True, which="both", alpha=0.3)
+    fig.suptitle(title + " — rainflow histogram")
+    fig.tight_layout()
+    fig.savefig(filename, dpi=110)
+    plt.close(fig)
 
 
 def case_title(case_id, case):
@@ -153,6 +208,8 @@ def main(argv):
     parser.add_argument("results", help="FloatSweep results file (.h5)")
     parser.add_argument("-o", "--output", metavar="PREFIX", help="output file prefix")
     parser.add_argument("--case", metavar="ID", help="case to plot (default: the first)")
+    parser.add_argument("--skip", metavar="S", type=float, default=0.0,
+                        help="seconds left out at the start of the amplitude spectra")
     args = parser.parse_args(argv)
 
     try:
@@ -179,14 +236,22 @@ def main(argv):
             os.makedirs(os.path.dirname(prefix), exist_ok=True)
         title = case_title(case_id, case)
         written = []
-        series = time_series_panels(case)
-        if series:
+        timeseries = time_series_panels(case)
+        if timeseries:
             written.append(prefix + "_timeseries.png")
-            draw_time_series(series, title, written[-1])
+            draw_time_series(timeseries, title, written[-1])
         spectra = spectrum_panels(case)
         if spectra:
             written.append(prefix + "_spectra.png")
             draw_spectra(spectra, title, written[-1])
+        amplitudes = amplitude_panels(timeseries, args.skip)
+        if amplitudes:
+            written.append(prefix + "_amplitude.png")
+            draw_amplitude(amplitudes, title, written[-1])
+        rainflow = rainflow_panels(case)
+        if rainflow:
+            written.append(prefix + "_rainflow.png")
+            draw_rainflow(rainflow, title, written[-1])
     if not written:
         print("%s: case %s has no time series or spectra to plot" % (args.results, case_id),
               file=sys.stderr)
