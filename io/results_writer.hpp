@@ -6,8 +6,12 @@
 //                     (dimension scale), one per core::Dataset, statistics/<channel>/<field>
 //                     (one per row of core::kStatisticFields), spectra/<channel>/{frequency,
 //                     density}
-//   /campaign/        id, status: the case table
-// Every dataset has a `units` attribute.
+//   /campaign/        id (a dimension scale), status: the case table
+// Every dataset has `units` and `long_name` attributes. For netCDF readers (xarray with
+// h5netcdf) each group holding series also links the case's `time`, a 2-D series gets a
+// coordinate along its columns beside it (io/results_writer_names.hpp), a spectrum's
+// frequency and a table's index are dimension scales, the index linked into the groups
+// below the table.
 
 #include <map>
 #include <string>
