@@ -1,0 +1,327 @@
+#include "engine/panel/green_infinite.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+namespace floatsweep::engine::panel {
+
+namespace {
+
+constexpr double kEulerGamma = 0.57721566490153286061;
+constexpr int kNodes = 8;
+constexpr double kLongest = 3.0;  // the longest Gauss panel of the outer integrals
+struct GaussRule {
+  std::array<double, kNodes> x{}, w{};  // on [-1, 1]
+};
+
+// Gauss-Legendre nodes by Newton's method on P_n (converged to round-off).
+GaussRule make_rule() {
+  GaussRule r;
+  for (int i = 0; i < kNodes; ++i) {
+    double z = std::cos(std::numbers::pi * (i + 0.75) / (kNodes + 0.5));
+    double dp = 1.0;
+    for (int it = 0; it < 100; ++it) {
+      double p0 = 1.0, p1 = z;
+      for (int n = 2; n <= kNodes; ++n) {
+        const double p2 = ((2 * n - 1) * z * p1 - (n - 1) * p0) / n;
+        p0 = p1;
+        p1 = p2;
+      }
+      dp = kNodes * (z * p1 - p0) / (z * z - 1.0);
+      const double dz = p1 / dp;
+      z -= dz;
+      if (std::abs(dz) < 1e-16) break;
+    }
+    r.x[static_cast<std::size_t>(i)] = z;
+    r.w[static_cast<std::size_t>(i)] = 2.0 / ((1.0 - z * z) * dp * dp);
+  }
+  return r;
+}
+
+const GaussRule& rule() {
+  static const GaussRule r = make_rule();
+  return r;
+}
+
+// J0, J1, Y0, Y1 together (the library's are ten times slower): their power series below
+// X = 12 (Abramowitz and Stegun 9.1.10-13; at most 1e-12 lost to cancellation), Hankel's
+// asymptotic expansions (9.2.5-10) to their smallest term above (error below e^{-2X}).
+struct Bessel01 {
+  double j0, j1, y0, y1;
+};
+struct SeriesFactors {
+  std::array<double, 64> inv_k2{}, inv_kk1{}, harmonic{}, psi_sum{};
+};
+const SeriesFactors& series_factors() {
+  static const SeriesFactors s = [] {
+    SeriesFactors f;
+    double h = 0.0;
+    for (int k = 0; k < 64; ++k) {
+      const auto i = static_cast<std::size_t>(k);
+      if (k > 0) h += 1.0 / k;
+      f.inv_k2[i] = k > 0 ? 1.0 / (static_cast<double>(k) * k) : 0.0;
+      f.inv_kk1[i] = k > 0 ? 1.0 / (static_cast<double>(k) * (k + 1)) : 0.0;
+      f.harmonic[i] = h;
+      f.psi_sum[i] = 2.0 * (h - kEulerGamma) + 1.0 / (k + 1);  // psi(k+1) + psi(k+2)
+    }
+    return f;
+  }();
+  return s;
+}
+
+Bessel01 bessel01(double x) {
+  Bessel01 b{};
+  const double pi = std::numbers::pi;
+  if (x < 12.0) {
+    const double q = 0.25 * x * x, half = 0.5 * x;
+    const SeriesFactors& sf = series_factors();
+    double term = 1.0, term1 = half;
+    double j0 = 1.0, j1 = half, s0 = 0.0, s1 = sf.psi_sum[0] * half;
+    for (std::size_t k = 1; k < 64; ++k) {
+      term *= -q * sf.inv_k2[k];
+      term1 *= -q * sf.inv_kk1[k];
+      j0 += term;
+      j1 += term1;
+      s0 += sf.harmonic[k] * term;
+      s1 += sf.psi_sum[k] * term1;
+      if (static_cast<double>(k) > q && std::abs(term) < 1e-17 && std::abs(term1) < 1e-17) break;
+    }
+    const double log_half = std::log(half);
+    b.j0 = j0;
+    b.j1 = j1;
+    b.y0 = 2.0 / pi * ((log_half + kEulerGamma) * j0 - s0);
+    b.y1 = -2.0 / (pi * x) + 2.0 / pi * log_half * j1 - s1 / pi;
+    return b;
+  }
+  double p[2] = {0, 0}, qq[2] = {0, 0};
+  for (int nu = 0; nu < 2; ++nu) {
+    const double mu = 4.0 * nu * nu;
+    double a = 1.0, prev = 2.0;  // a_k(nu) / x^k
+    for (int k = 0; k < 60; ++k) {
+      if (std::abs(a) > prev) break;  // past the smallest term
+      const double sign = (k / 2) % 2 == 0 ? 1.0 : -1.0;
+      if (k % 2 == 0) {
+        p[nu] += sign * a;
+      } else {
+        qq[nu] += sign * a;
+      }
+      prev = std::abs(a);
+      a *= (mu - (2.0 * k + 1) * (2.0 * k + 1)) / ((k + 1) * 8.0 * x);
+      if (std::abs(a) < 1e-17) break;
+    }
+  }
+  const double amp = std::sqrt(2.0 / (pi * x));
+  const double c0 = std::cos(x - 0.25 * pi), s0 = std::sin(x - 0.25 * pi);
+  // chi1 = chi0 - pi/2: cos chi1 = sin chi0, sin chi1 = -cos chi0
+  b.j0 = amp * (p[0] * c0 - qq[0] * s0);
+  b.y0 = amp * (p[0] * s0 + qq[0] * c0);
+  b.j1 = amp * (p[1] * s0 + qq[1] * c0);
+  b.y1 = amp * (-p[1] * c0 + qq[1] * s0);
+  return b;
+}
+
+// The series sum_n n! P_n(c) / r^{n+1} for int_0^inf e^{-u} f(u) du (and sum_n n! P'_{n+1}(c)
+// / r^{n+3} for f^3), f(u) = 1 / sqrt(X^2 + (u - h)^2), c = h / r, r = sqrt(X^2 + h^2): the
+// Taylor coefficients of f at u = 0 are the Legendre generating function's. Summed to its
+// smallest term (n about r), whose size relative to the sum, n! / r^n ~ sqrt(2 pi r) e^{-r},
+// is the error: 5e-10 at r = 24.
+void far_integrals(double x, double h, double& l, double& m) {
+  const double r = std::hypot(x, h), c = h / r;
+  double p_prev = 1.0, p = c;  // P_n, P_{n+1}
+  double dp = 1.0;             // P'_{n+1}
+  double t = 1.0 / r;          // n! / r^{n+1}
+  l = 0.0;
+  m = 0.0;
+  for (int n = 0; n + 3 < r; ++n) {
+    l += t * p_prev;
+    m += t * dp / (r * r);
+    // P_{n+2} = ((2n + 3) c P_{n+1} - (n + 1) P_n) / (n + 2), P'_{n+2} = (n + 2) P_{n+1} + c
+    // P'_{n+1}
+    const double p_next = ((2 * n + 3) * c * p - (n + 1) * p_prev) / (n + 2);
+    dp = (n + 2) * p + c * dp;
+    p_prev = p;
+    p = p_next;
+    t *= (n + 1) / r;
+    if (t < 1e-17 / r) break;
+  }
+}
+
+// L and M over s outside the window |s - h| < c, by Gauss panels whose length grows with the
+// distance from the near-singular point s = h (first max(c, X), doubling, at most 3 where the
+// length 3); past s = h + 12 by far_integrals about that point, whose singularity is then
+// rho >= 12 away: its relative error ~ sqrt(2 pi rho) e^{-rho} times the weight e^{-12} there.
+void outer_integrals(double x, double h, double c, double& l, double& m) {
+  const GaussRule& g = rule();
+  const double x2 = x * x;
+  // e^{-s} = e^{-mid} e^{-half x_i}: the second factor is tabulated for the panels of the
+  // longest length (most of them)
+  static const std::array<double, kNodes> e_long = [&] {
+    std::array<double, kNodes> e{};
+    for (int i = 0; i < kNodes; ++i)
+      e[static_cast<std::size_t>(i)] = g.w[static_cast<std::size_t>(i)] *
+                                       std::exp(-kLongest / 2 * g.x[static_cast<std::size_t>(i)]);
+    return e;
+  }();
+  auto panel = [&](double s0, double s1) {
+    const double mid = 0.5 * (s0 + s1), half = 0.5 * (s1 - s0);
+    const double scale = half * std::exp(-mid);
+    const bool is_long = half == kLongest / 2;
+    for (int i = 0; i < kNodes; ++i) {
+      const auto ii = static_cast<std::size_t>(i);
+      const double s = mid + half * g.x[ii];
+      const double d = s - h, d2 = x2 + d * d;
+      const double f = 1.0 / std::sqrt(d2);
+      const double w = scale * (is_long ? e_long[ii] : g.w[ii] * std::exp(-half * g.x[ii]));
+      l += w * f;
+      m += w * f / d2;
+    }
+  };
+  const double first = std::min(std::max(c, x), kLongest);
+  for (double e = h - c, len = first; e > 0.0; len = std::min(2.0 * len, kLongest)) {
+    const double s0 = std::max(0.0, e - len);
+    panel(s0, e);
+    e = s0;
+  }
+  double e = h + c;
+  for (double len = first; e - h < 12.0; len = std::min(2.0 * len, kLongest)) {
+    panel(e, e + len);
+    e += len;
+  }
+  double l_tail = 0.0, m_tail = 0.0;
+  far_integrals(x, h - e, l_tail, m_tail);
+  l += std::exp(-e) * l_tail;
+  m += std::exp(-e) * m_tail;
+}
+
+// pi Y0(X) + 2 asinh(a / X) and pi Y1(X) + 2 a / (X sqrt(X^2 + a^2)) for X < a <= 1, from
+// the small-argument series of Y0 and Y1 (Abramowitz and Stegun 9.1.11, 9.1.13), with their
+// ln X and 1/X parts cancelled analytically.
+void window_bessel(double x, double a, double& q0, double& q1) {
+  const double q = 0.25 * x * x, half = 0.5 * x;
+  double j0_minus_1 = 0.0, sum0 = 0.0;  // sum_{k>=1} (-q)^k/(k!)^2 and (-1)^{k+1} H_k q^k/(k!)^2
+  double j1 = 0.0, sum1 = 0.0;          // J1 and sum_k (-1)^k [psi(k+1) + psi(k+2)] ...
+  double term = 1.0;                    // (-q)^k / (k!)^2
+  double term1 = half;                  // (-1)^k (X/2)^{2k+1} / (k! (k+1)!)
+  double harmonic = 0.0;                // H_k
+  for (int k = 0; k < 30; ++k) {
+    if (k > 0) {
+      term *= -q / (static_cast<double>(k) * k);
+      harmonic += 1.0 / k;
+      j0_minus_1 += term;
+      sum0 -= harmonic * term;
+      term1 *= -q / (static_cast<double>(k) * (k + 1));
+    }
+    j1 += term1;
+    sum1 += (2.0 * (harmonic - kEulerGamma) + 1.0 / (k + 1)) * term1;
+    if (std::abs(term1) < 1e-18 && (k == 0 || std::abs(term) < 1e-18)) break;
+  }
+  const double j0 = 1.0 + j0_minus_1;
+  const double root = std::sqrt(x * x + a * a);
+  q0 = 2.0 * std::log(x) * j0_minus_1 + 2.0 * (kEulerGamma - std::numbers::ln2) * j0 + 2.0 * sum0 +
+       2.0 * std::log(a + root);
+  q1 = 2.0 * std::log(half) * j1 - sum1 - 2.0 * x / (root * (a + root));
+}
+
+}  // namespace
+
+WaveIntegral wave_integral(double x, double y) {
+  const double h = -std::min(y, 0.0);
+  const double r1 = std::hypot(x, h);
+  WaveIntegral out;
+  if (!(r1 > 0.0)) {
+    out.f = std::numeric_limits<double>::infinity();
+    return out;
+  }
+  const double ey = std::exp(-h);
+  if (r1 >= kFarField) {
+    double l = 0.0, m = 0.0;
+    far_integrals(x, h, l, m);
+    out.f = -l;
+    out.f_x = x * m;
+    // below X = 1 the wave term and the window's share of L are both below e^{-h} < 1e-10
+    if (x >= 1.0 && ey > 0.0) {
+      const Bessel01 b = bessel01(x);
+      out.f -= std::numbers::pi * ey * b.y0;
+      out.f_x += std::numbers::pi * ey * b.y1;
+    }
+    return out;
+  }
+  if (x < 1e-6 * h) {
+    const double f0 = -ey * std::expint(h);
+    const double c = 1.0 / (h * h) + 1.0 / h + f0;
+    out.f = f0 - 0.25 * x * x * c;
+    out.f_x = -0.5 * x * c;
+    return out;
+  }
+  const double a = std::min(h, 1.0);
+  double l = 0.0, m = 0.0;
+  if (x < a) {
+    // the window |s - h| < a: int f = 2 asinh(a/X) and int f^3 = 2a / (X^2 sqrt(X^2 + a^2))
+    // exactly, and int (e^{-u} - 1) f = 2 sum_k J_k / (2k)!, J_k = int_0^a u^{2k} f du (and
+    // K_k with f^3), by their reduction formulas; the rest by outer_integrals
+    const double root = std::sqrt(x * x + a * a);
+    double jk = std::asinh(a / x), kk = jk - a / root;  // J_0, K_1
+    double a_pow = a;                                   // a^{2k-1}
+    double fact = 1.0;                                  // (2k)!
+    double sum_j = 0.0, sum_k = 0.0;
+    for (int k = 1; k < 20; ++k) {
+      const double j_prev = jk;
+      jk = (a_pow * root - (2 * k - 1) * x * x * j_prev) / (2 * k);
+      if (k > 1) kk = j_prev - x * x * kk;
+      fact *= (2.0 * k - 1.0) * (2.0 * k);
+      sum_j += jk / fact;
+      sum_k += kk / fact;
+      a_pow *= a * a;
+      if (a_pow / fact < 1e-18) break;
+    }
+    outer_integrals(x, h, a, l, m);
+    double q0 = 0.0, q1 = 0.0;
+    window_bessel(x, a, q0, q1);
+    out.f = -ey * q0 - ey * 2.0 * sum_j - l;
+    out.f_x = ey * q1 + x * (ey * 2.0 * sum_k + m);
+    return out;
+  }
+  outer_integrals(x, h, 0.0, l, m);
+  const Bessel01 b = bessel01(x);
+  out.f = -std::numbers::pi * ey * b.y0 - l;
+  out.f_x = std::numbers::pi * ey * b.y1 + x * m;
+  return out;
+}
+
+WaveGreen wave_green(const core::Vec3& x, const core::Vec3& xi, double k) {
+  WaveGreen out{Complex(0.0), Vec3c::Zero()};
+  if (!(k > 0.0)) return out;
+  const double dx = x.x() - xi.x(), dy = x.y() - xi.y();
+  const double r = std::hypot(dx, dy);
+  const double big_x = k * r, big_y = std::min(k * (x.z() + xi.z()), 0.0);
+  const WaveIntegral w = wave_integral(big_x, big_y);
+  const double ey = std::exp(big_y), r1 = std::hypot(big_x, big_y);
+  const Bessel01 b = bessel01(big_x);
+  const double j0 = b.j0, j1 = b.j1;
+  const double pi = std::numbers::pi;
+  out.value = 2.0 * k * Complex(w.f, -pi * ey * j0);
+  const Complex d_r = 2.0 * k * k * Complex(w.f_x, pi * ey * j1);
+  const Complex d_z = 2.0 * k * k * Complex(w.f + 1.0 / r1, -pi * ey * j0);
+  if (r > 0.0) {
+    out.gradient.x() = d_r * (dx / r);
+    out.gradient.y() = d_r * (dy / r);
+  }
+  out.gradient.z() = d_z;
+  return out;
+}
+
+WaveGreen free_surface_green(const core::Vec3& x, const core::Vec3& xi, double k) {
+  WaveGreen out = wave_green(x, xi, k);
+  const core::Vec3 d = x - xi;
+  const core::Vec3 d_image(x.x() - xi.x(), x.y() - xi.y(), x.z() + xi.z());
+  const double r = d.norm(), r_image = d_image.norm();
+  out.value += 1.0 / r + 1.0 / r_image;
+  const core::Vec3 grad = -d / (r * r * r) - d_image / (r_image * r_image * r_image);
+  out.gradient += grad.cast<Complex>();
+  return out;
+}
+
+}  // namespace floatsweep::engine::panel
