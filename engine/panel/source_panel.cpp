@@ -88,4 +88,14 @@ SourceInfluence self_influence(const std::array<core::Vec3, 4>& c, const PanelGe
   return out;
 }
 
+SourceInfluence rankine_with_image(const std::array<core::Vec3, 4>& c, const core::Vec3& x,
+                                   double image_sign, const PanelGeometry* own) {
+  SourceInfluence out = own != nullptr ? self_influence(c, *own) : source_influence(c, x);
+  const SourceInfluence mirrored = source_influence(c, core::Vec3(x.x(), x.y(), -x.z()));
+  out.potential += image_sign * mirrored.potential;
+  out.velocity +=
+      image_sign * core::Vec3(mirrored.velocity.x(), mirrored.velocity.y(), -mirrored.velocity.z());
+  return out;
+}
+
 }  // namespace floatsweep::engine::panel

@@ -34,4 +34,11 @@ SourceInfluence exact_influence(const std::array<core::Vec3, 4>& corners, const 
 /// normal part zero (the principal value; the jump -2 pi sigma is the caller's).
 SourceInfluence self_influence(const std::array<core::Vec3, 4>& corners, const PanelGeometry& g);
 
+/// The panel's influence at x for the Rankine kernel with its image in z = 0,
+/// 1/r + image_sign / r' (r' = |x - xi'|, xi' = (xi_x, xi_y, -xi_z)): the image of the panel
+/// seen from x is the panel seen from x's image, z reversed, exactly where it is near (at a
+/// waterline panel, 1/r' is as near-singular as 1/r). `own` when x is the panel's centroid g.
+SourceInfluence rankine_with_image(const std::array<core::Vec3, 4>& corners, const core::Vec3& x,
+                                   double image_sign, const PanelGeometry* own = nullptr);
+
 }  // namespace floatsweep::engine::panel

@@ -1,0 +1,38 @@
+#pragma once
+// The source-panel system of one frequency, in infinite depth: constant source densities
+// sigma on the panels, collocated at their centroids x_i, for the free-surface Green function
+// (free_surface_panel.hpp). A normal velocity V_i prescribed at the centroids (n into the
+// fluid) gives the sources from
+//   -2 pi sigma_i + sum_j sigma_j n_i . int_Sj grad G(x_i, xi) dS = V_i,
+// and the potential at the centroids phi_i = sum_j sigma_j int_Sj G(x_i, xi) dS. Both
+// influence matrices are complex and dense, assembled row by row in parallel (OpenMP); the
+// first is factorised once (Eigen's partial-pivoting LU) for every right-hand side.
+
+#include <Eigen/LU>
+
+#include "engine/panel/mesh.hpp"
+#include "engine/panel/modes.hpp"
+
+namespace floatsweep::engine::panel {
+
+class FrequencySystem {
+ public:
+  /// For wavenumber k = omega^2 / g (1/m) over the mesh's panels (geometry from `modes`).
+  FrequencySystem(const Mesh& mesh, const PanelModes& modes, double k_per_m);
+
+  /// Sources (m/s) for the columns of normal velocities (m/s) at the centroids.
+  Eigen::MatrixXcd sources(const Eigen::MatrixXcd& normal_velocity) const;
+  /// The potentials at the centroids (m^2/s) of those sources.
+  Eigen::MatrixXcd potentials(const Eigen::MatrixXcd& sources) const {
+    return potential_ * sources;
+  }
+
+  double wavenumber() const { return k_; }
+
+ private:
+  double k_;
+  Eigen::MatrixXcd potential_;
+  Eigen::PartialPivLU<Eigen::MatrixXcd> normal_velocity_lu_;
+};
+
+}  // namespace floatsweep::engine::panel
