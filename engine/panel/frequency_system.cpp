@@ -10,6 +10,7 @@ FrequencySystem::FrequencySystem(const Mesh& mesh, const PanelModes& modes, doub
   const int n = mesh.size();
   Eigen::MatrixXcd normal_velocity(n, n);
   potential_.resize(n, n);
+  prepare_wave_table();
   std::vector<std::array<core::Vec3, 4>> corners(static_cast<std::size_t>(n));
   for (int j = 0; j < n; ++j) corners[static_cast<std::size_t>(j)] = mesh.corners(j);
 #pragma omp parallel for schedule(dynamic, 4)

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <vector>
 
 namespace floatsweep::engine::panel {
 
@@ -129,7 +130,7 @@ Bessel01 bessel01(double x) {
 // smallest term (n about r), whose size relative to the sum, n! / r^n ~ sqrt(2 pi r) e^{-r},
 // is the error: 5e-10 at r = 24.
 void far_integrals(double x, double h, double& l, double& m) {
-  const double r = std::hypot(x, h), c = h / r;
+  const double r = std::sqrt(x * x + h * h), c = h / r;
   double p_prev = 1.0, p = c;  // P_n, P_{n+1}
   double dp = 1.0;             // P'_{n+1}
   double t = 1.0 / r;          // n! / r^{n+1}
@@ -227,9 +228,9 @@ void window_bessel(double x, double a, double& q0, double& q1) {
 
 }  // namespace
 
-WaveIntegral wave_integral(double x, double y) {
+WaveIntegral wave_integral_direct(double x, double y) {
   const double h = -std::min(y, 0.0);
-  const double r1 = std::hypot(x, h);
+  const double r1 = std::sqrt(x * x + h * h);
   WaveIntegral out;
   if (!(r1 > 0.0)) {
     out.f = std::numeric_limits<double>::infinity();
@@ -291,20 +292,149 @@ WaveIntegral wave_integral(double x, double y) {
   return out;
 }
 
+namespace {
+// The table of the regular part of F over 0 <= X, h <= kFarField: F + e^Y (ln(r1 + h) + r1)
+// (the logarithm at the origin and the cone that follows it, from F_Y - F = 1/r1) and its X
+// derivative, at nodes uniform in u(X) = X + ln(1 + X / delta) (fine near the free surface and
+// the axis, spacing kStep far from them), filled once by wave_integral_direct and read by
+// 4 x 4 Lagrange interpolation in (u_X, u_h).
+constexpr double kDelta = 0.02, kStep = 0.04;
+double stretch(double x) {
+  return x + std::log1p(x / kDelta);
+}
+double unstretch(double u) {
+  // Newton from below the root (stretch(x) >= x, so the root is at least u - ln(1 + u/delta)):
+  // stretch is increasing and concave, so the iterates rise monotonically to it
+  double x = std::max(0.0, u - std::log1p(u / kDelta));
+  for (int it = 0; it < 60; ++it) {
+    const double dx = (stretch(x) - u) / (1.0 + 1.0 / (kDelta + x));
+    x -= dx;
+    if (std::abs(dx) < 1e-15 * (1.0 + x)) break;
+  }
+  return x;
+}
+
+void singular_part(double x, double h, double& s, double& s_x) {
+  const double r1 = std::sqrt(x * x + h * h), ey = std::exp(-h);
+  s = -ey * (std::log(r1 + h) + r1);
+  s_x = -ey * x * (1.0 / (r1 * (r1 + h)) + 1.0 / r1);
+}
+
+// A table node: the regular part of F and of F_X, and e^Y J0(X), e^Y J1(X) (the residue's).
+struct Node {
+  double f, f_x, j0, j1;
+};
+struct Table {
+  int n = 0;
+  std::vector<Node> node;  // [ih * n + ix]
+};
+
+Table build_table() {
+  Table tab;
+  tab.n = static_cast<int>(std::ceil(stretch(kFarField) / kStep)) + 3;
+  std::vector<double> at(static_cast<std::size_t>(tab.n));
+  for (int i = 0; i < tab.n; ++i) at[static_cast<std::size_t>(i)] = unstretch(i * kStep);
+  tab.node.assign(static_cast<std::size_t>(tab.n) * static_cast<std::size_t>(tab.n), Node{});
+  const double reach = kFarField + 4.0 * kStep * (1.0 + kFarField);  // the stencils' reach
+#pragma omp parallel for schedule(dynamic, 4)
+  for (int ih = 0; ih < tab.n; ++ih)
+    for (int ix = 0; ix < tab.n; ++ix) {
+      const double x = at[static_cast<std::size_t>(ix)], h = at[static_cast<std::size_t>(ih)];
+      // the singular corner is never interpolated from (kTableNear), nor what is far
+      if ((ix == 0 && ih == 0) || std::sqrt(x * x + h * h) > reach) continue;
+      const WaveIntegral w = wave_integral_direct(x, -h);
+      double s = 0.0, s_x = 0.0;
+      singular_part(x, h, s, s_x);
+      const Bessel01 b = bessel01(x);
+      const double ey = std::exp(-h);
+      tab.node[static_cast<std::size_t>(ih) * static_cast<std::size_t>(tab.n) +
+               static_cast<std::size_t>(ix)] = {w.f - s, w.f_x - s_x, ey * b.j0, ey * b.j1};
+    }
+  return tab;
+}
+
+const Table& table() {
+  static const Table t = build_table();
+  return t;
+}
+
+// cubic Lagrange weights on nodes -1, 0, 1, 2 at t in [0, 1]
+void lagrange4(double t, double w[4]) {
+  w[0] = -t * (t - 1.0) * (t - 2.0) / 6.0;
+  w[1] = (t + 1.0) * (t - 1.0) * (t - 2.0) / 2.0;
+  w[2] = -(t + 1.0) * t * (t - 2.0) / 2.0;
+  w[3] = (t + 1.0) * t * (t - 1.0) / 6.0;
+}
+
+// F, F_X, e^Y J0(X) and e^Y J1(X) together: from the table where it serves, else directly.
+Node kernel(double x, double y) {
+  const double h = -std::min(y, 0.0);
+  const double r1 = std::sqrt(x * x + h * h);
+  if (r1 >= kFarField || r1 < kTableNear) {
+    // far away the series is cheaper than the table; at the singular corner the table's
+    // cells are not smooth
+    const WaveIntegral w = wave_integral_direct(x, y);
+    const Bessel01 b = bessel01(x);
+    const double ey = std::exp(-h);
+    return {w.f, w.f_x, ey * b.j0, ey * b.j1};
+  }
+  const Table& tab = table();
+  auto locate = [&](double v, int& i, double w[4]) {
+    const double u = stretch(v) / kStep;
+    i = std::clamp(static_cast<int>(u), 1, tab.n - 3);
+    lagrange4(u - i, w);
+  };
+  int ix = 0, ih = 0;
+  double wx[4], wh[4];
+  locate(x, ix, wx);
+  locate(h, ih, wh);
+  Node out{0.0, 0.0, 0.0, 0.0};
+  for (int a = 0; a < 4; ++a) {
+    const Node* row = tab.node.data() +
+                      static_cast<std::size_t>(ih - 1 + a) * static_cast<std::size_t>(tab.n) +
+                      static_cast<std::size_t>(ix - 1);
+    Node sum{0.0, 0.0, 0.0, 0.0};
+    for (int b = 0; b < 4; ++b) {
+      sum.f += wx[b] * row[b].f;
+      sum.f_x += wx[b] * row[b].f_x;
+      sum.j0 += wx[b] * row[b].j0;
+      sum.j1 += wx[b] * row[b].j1;
+    }
+    out.f += wh[a] * sum.f;
+    out.f_x += wh[a] * sum.f_x;
+    out.j0 += wh[a] * sum.j0;
+    out.j1 += wh[a] * sum.j1;
+  }
+  double s = 0.0, s_x = 0.0;
+  singular_part(x, h, s, s_x);
+  out.f += s;
+  out.f_x += s_x;
+  return out;
+}
+
+}  // namespace
+
+void prepare_wave_table() {
+  (void)table();
+}
+
+WaveIntegral wave_integral(double x, double y) {
+  const Node n = kernel(x, y);
+  return {n.f, n.f_x};
+}
+
 WaveGreen wave_green(const core::Vec3& x, const core::Vec3& xi, double k) {
   WaveGreen out{Complex(0.0), Vec3c::Zero()};
   if (!(k > 0.0)) return out;
   const double dx = x.x() - xi.x(), dy = x.y() - xi.y();
-  const double r = std::hypot(dx, dy);
+  const double r = std::sqrt(dx * dx + dy * dy);
   const double big_x = k * r, big_y = std::min(k * (x.z() + xi.z()), 0.0);
-  const WaveIntegral w = wave_integral(big_x, big_y);
-  const double ey = std::exp(big_y), r1 = std::hypot(big_x, big_y);
-  const Bessel01 b = bessel01(big_x);
-  const double j0 = b.j0, j1 = b.j1;
+  const Node w = kernel(big_x, big_y);
+  const double r1 = std::sqrt(big_x * big_x + big_y * big_y);
   const double pi = std::numbers::pi;
-  out.value = 2.0 * k * Complex(w.f, -pi * ey * j0);
-  const Complex d_r = 2.0 * k * k * Complex(w.f_x, pi * ey * j1);
-  const Complex d_z = 2.0 * k * k * Complex(w.f + 1.0 / r1, -pi * ey * j0);
+  out.value = 2.0 * k * Complex(w.f, -pi * w.j0);
+  const Complex d_r = 2.0 * k * k * Complex(w.f_x, pi * w.j1);
+  const Complex d_z = 2.0 * k * k * Complex(w.f + 1.0 / r1, -pi * w.j0);
   if (r > 0.0) {
     out.gradient.x() = d_r * (dx / r);
     out.gradient.y() = d_r * (dy / r);

@@ -43,6 +43,16 @@ struct WaveIntegral {
 };
 WaveIntegral wave_integral(double x, double y);
 
+/// The same without the table: what fills it, and the reference its tests read.
+WaveIntegral wave_integral_direct(double x, double y);
+
+/// Below this r1 (and at r1 >= kFarField) wave_integral evaluates directly.
+inline constexpr double kTableNear = 0.01;
+
+/// Fills the table (once; about a second of work, parallel): call it before a parallel
+/// region that evaluates G, where a first use would fill it on one thread.
+void prepare_wave_table();
+
 /// The wave part G_w (1/m) and its gradient in x (1/m^2), for wavenumber K = omega^2/g (1/m),
 /// x and xi at or below z = 0 (m).
 struct WaveGreen {

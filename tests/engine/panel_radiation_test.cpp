@@ -12,6 +12,8 @@
 //     limit_added_mass as omega grows.
 #include <gtest/gtest.h>
 
+#include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <cstdio>
@@ -54,7 +56,7 @@ double richardson(double v1, double h1, double v2, double h2, double p) {
 
 TEST(PanelRadiation, HemisphereHeaveAgainstHulmeAtKaOne) {
   const double omega = omega_of_ka(1.0);
-  const std::vector<int> levels = {2, 3};
+  const std::vector<int> levels = {3, 4};
   std::vector<double> mu, lambda, inf_error;
   for (const int m : levels) {
     const auto mesh = hemisphere(m);
@@ -82,6 +84,171 @@ TEST(PanelRadiation, HemisphereHeaveAgainstHulmeAtKaOne) {
   EXPECT_NEAR(lambda_x, 0.2484, 0.01 * 0.2484);
   // and without extrapolation the error falls with the panel size
   EXPECT_LT(std::abs(mu[1] - 0.4284), std::abs(mu[0] - 0.4284));
+}
+
+// WAMIT's A and B (kg, kg/s: rho = kRho) for modes (i, j), interpolated in omega.
+struct WamitPair {
+  double a, b;
+};
+WamitPair wamit_at(const fs::engine::hydro::HydroDatabase& db, double omega, int i, int j) {
+  const auto& w = db.omega_rad_s;
+  const auto hi = std::upper_bound(w.begin(), w.end(), omega);
+  const auto k = static_cast<std::size_t>(hi - w.begin());
+  const double t = (omega - w[k - 1]) / (w[k] - w[k - 1]);
+  return {(1 - t) * db.added_mass[k - 1](i, j) + t * db.added_mass[k](i, j),
+          (1 - t) * db.damping[k - 1](i, j) + t * db.damping[k](i, j)};
+}
+
+TEST(PanelRadiation, HemisphereAgainstWamitOverFrequencies) {
+  const std::string root =
+      std::string(FLOATSWEEP_SHARED_DATA_DIR) + "/hydro/wecsim_hemisphere/sphere";
+  if (!std::filesystem::exists(root + ".1")) GTEST_SKIP() << root << ".1 absent";
+  const auto db = fs::io::read_wamit(root, 1.0, kRho, kG);
+  // two meshes, extrapolated at the order measured at omega -> infinity (as above)
+  const auto coarse = hemisphere(2), fine = hemisphere(3);
+  const double e_coarse =
+      pn::limit_added_mass(coarse, pn::FrequencyLimit::infinite, kRho, {{0, 0, 0}})(2, 2) /
+          (kRho * kVolume) -
+      0.5;
+  const double e_fine =
+      pn::limit_added_mass(fine, pn::FrequencyLimit::infinite, kRho, {{0, 0, 0}})(2, 2) /
+          (kRho * kVolume) -
+      0.5;
+  const double order = std::log(e_coarse / e_fine) / std::log(1.5);
+  for (const double ka : {0.4, 0.7, 1.0, 1.3, 1.6}) {
+    const double omega = omega_of_ka(ka);
+    const auto rc = pn::radiation_coefficients(coarse, omega, kG, kRho, {{0, 0, 0}});
+    const auto rf = pn::radiation_coefficients(fine, omega, kG, kRho, {{0, 0, 0}});
+    for (const int mode : {2, 0}) {
+      const WamitPair w = wamit_at(db, omega, mode, mode);
+      const double a =
+          richardson(rc.added_mass(mode, mode), 1.0 / 2, rf.added_mass(mode, mode), 1.0 / 3, order);
+      const double b =
+          richardson(rc.damping(mode, mode), 1.0 / 2, rf.damping(mode, mode), 1.0 / 3, order);
+      std::printf("[radiation] Ka %.1f mode %d: A %.4f (WAMIT %.4f) B %.4f (%.4f) rho V (omega)\n",
+                  ka, mode + 1, a / (kRho * kVolume), w.a / (kRho * kVolume),
+                  b / (kRho * kVolume * omega), w.b / (kRho * kVolume * omega));
+      // heave within 2 %, surge within 3 % (its coarse-mesh error is larger)
+      const double tol = mode == 2 ? 0.02 : 0.03;
+      EXPECT_NEAR(a, w.a, tol * std::abs(w.a)) << "Ka " << ka << " mode " << mode + 1;
+      EXPECT_NEAR(b, w.b, tol * std::abs(w.b)) << "Ka " << ka << " mode " << mode + 1;
+    }
+  }
+}
+
+// The far field carries away the energy the damping takes. Far away G_w -> -2 pi i K e^{Kv}
+// H0^(2)(KR), so phi_k -> -2 pi i K e^{Kz} H_k(theta) sqrt(2 / (pi K R)) e^{-i(KR - pi/4)}
+// with the Kochin function of the sources H_k(theta) = int sigma_k e^{K zeta + i K (xi cos
+// theta + eta sin theta)} dS, and the mean power through a far cylinder for a unit velocity
+// amplitude, B_kk / 2, gives B_kk = 4 pi rho omega K int_0^{2 pi} |H_k|^2 dtheta.
+double far_field_damping(const pn::Mesh& mesh, const Eigen::MatrixXcd& sigma, int mode,
+                         double omega, double k) {
+  const int headings = 180;
+  double sum = 0.0;
+  for (int t = 0; t < headings; ++t) {
+    const double theta = 2.0 * kPi * t / headings;
+    std::complex<double> h = 0.0;
+    for (int p = 0; p < mesh.size(); ++p) {
+      const pn::PanelMap map(mesh.corners(p));
+      for (const double u : pn::kGauss2)
+        for (const double v : pn::kGauss2) {
+          const Vec3 x = map.point(u, v);
+          const double ds = 0.25 * map.area_vector(u, v).norm();
+          h += sigma(p, mode) * ds *
+               std::exp(std::complex<double>(
+                   k * x.z(), k * (x.x() * std::cos(theta) + x.y() * std::sin(theta))));
+        }
+    }
+    sum += std::norm(h) * 2.0 * kPi / headings;
+  }
+  return 4.0 * kPi * kRho * omega * k * sum;
+}
+
+// The order p of values v_i = v + C h_i^p on three meshes (h1 > h2 > h3), by bisection on
+// (h1^p - h2^p) / (h2^p - h3^p) = (v1 - v2) / (v2 - v3).
+double observed_order(const double v[3], const double h[3]) {
+  const double target = (v[0] - v[1]) / (v[1] - v[2]);
+  auto ratio = [&](double p) {
+    return (std::pow(h[0], p) - std::pow(h[1], p)) / (std::pow(h[1], p) - std::pow(h[2], p));
+  };
+  double lo = 0.05, hi = 6.0;  // the ratio increases with p
+  for (int it = 0; it < 100; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (ratio(mid) < target ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+TEST(PanelRadiation, DampingIsTheFarFieldEnergyFlux) {
+  const double omega = omega_of_ka(1.0), k = omega * omega / kG;
+  const std::vector<int> levels = {1, 2, 3};
+  double gap[2][3];
+  for (std::size_t l = 0; l < levels.size(); ++l) {
+    const auto mesh = hemisphere(levels[l]);
+    const auto modes = pn::panel_modes(mesh, {{0, 0, 0}});
+    const pn::FrequencySystem system(mesh, modes, k);
+    const Eigen::MatrixXcd sigma = system.sources(modes.normals.cast<std::complex<double>>());
+    const auto r = pn::radiation_coefficients(mesh, omega, kG, kRho, {{0, 0, 0}});
+    for (const int mode : {0, 2}) {
+      const double b_far = far_field_damping(mesh, sigma, mode, omega, k);
+      gap[mode / 2][l] = b_far / r.damping(mode, mode) - 1.0;
+      std::printf("[radiation] %d panels, mode %d: B %.6g, far field %.6g\n", mesh.size(), mode + 1,
+                  r.damping(mode, mode), b_far);
+    }
+  }
+  // the two agree as the panels shrink: the gap falls at about first order, to nothing
+  const double h[3] = {1.0, 1.0 / 2, 1.0 / 3};
+  for (const auto& g : gap) {
+    const double order = observed_order(g, h);
+    const double limit = richardson(g[1], h[1], g[2], h[2], order);
+    std::printf("[radiation] far-field gap %.4f, %.4f, %.4f: order %.2f, extrapolated %.4f\n", g[0],
+                g[1], g[2], order, limit);
+    EXPECT_LT(std::abs(g[2]), 0.04);
+    EXPECT_GT(order, 0.8);
+    EXPECT_LT(order, 1.6);
+    EXPECT_LT(std::abs(limit), 0.01);
+  }
+}
+
+TEST(PanelRadiation, TwoBodiesAreSymmetricAndDissipative) {
+  auto mesh = hemisphere(2);
+  auto box = pn::box_mesh(8.0, 4.0, 3.0, 1.0);
+  for (auto& v : box.vertices) v += Vec3(14.0, 3.0, 0.0);
+  mesh.append_body(box);
+  const auto r = pn::radiation_coefficients(mesh, 1.2, kG, kRho, {{0, 0, 0}, {14.0, 3.0, -1.0}});
+  ASSERT_EQ(r.added_mass.rows(), 12);
+  const double asym_a = (r.added_mass - r.added_mass.transpose()).norm() / r.added_mass.norm();
+  const double asym_b = (r.damping - r.damping.transpose()).norm() / r.damping.norm();
+  std::printf("[radiation] two bodies, %d panels: |A - A^T| / |A| %.1e, |B - B^T| / |B| %.1e\n",
+              mesh.size(), asym_a, asym_b);
+  EXPECT_LT(asym_a, 1e-2);
+  EXPECT_LT(asym_b, 2e-2);
+  // the bodies radiate energy in every motion: B positive semi-definite
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(0.5 *
+                                                           (r.damping + r.damping.transpose()));
+  EXPECT_GT(eig.eigenvalues().minCoeff(), -1e-4 * eig.eigenvalues().maxCoeff());
+  // the coupling is there: the box's heave force from the hemisphere's heave
+  EXPECT_GT(std::abs(r.damping(8, 2)), 1e-3 * r.damping(2, 2));
+}
+
+TEST(PanelRadiation, AddedMassTendsToTheInfiniteFrequencyLimit) {
+  const auto mesh = hemisphere(2);
+  const auto inf = pn::limit_added_mass(mesh, pn::FrequencyLimit::infinite, kRho, {{0, 0, 0}});
+  std::vector<double> gap33, gap11;
+  for (const double ka : {16.0, 32.0, 64.0}) {
+    const auto r = pn::radiation_coefficients(mesh, omega_of_ka(ka), kG, kRho, {{0, 0, 0}});
+    gap33.push_back(std::abs(r.added_mass(2, 2) - inf(2, 2)) / inf(2, 2));
+    gap11.push_back(std::abs(r.added_mass(0, 0) - inf(0, 0)) / inf(0, 0));
+    std::printf("[radiation] Ka %.0f: A33 / A33(inf) - 1 = %.4f, A11 / A11(inf) - 1 = %.4f\n", ka,
+                gap33.back(), gap11.back());
+  }
+  // A(omega) - A(inf) = O(1 / K): each doubling of K at least a third off
+  for (std::size_t i = 1; i < gap33.size(); ++i) {
+    EXPECT_LT(gap33[i], gap33[i - 1] / 1.5) << i;
+    EXPECT_LT(gap11[i], gap11[i - 1] / 1.5) << i;
+  }
+  EXPECT_LT(gap33.back(), 0.01);
+  EXPECT_LT(gap11.back(), 0.05);
 }
 
 }  // namespace
