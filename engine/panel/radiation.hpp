@@ -1,11 +1,7 @@
 #pragma once
-// Radiation of N bodies meshed together (mesh.bodies) at one frequency, in infinite depth.
-// For time dependence Re{phi e^{i omega t}} and body velocities i omega xi_k, the potential is
-// i omega sum_k xi_k phi_k with d phi_k / dn = n_k on the bodies (n into the fluid,
-// n_4..6 = (x - x_ref) x n about each body's reference point, as limit_added_mass); the
-// pressure force is (omega^2 A - i omega B) xi, so
-//   A_jk - (i / omega) B_jk = -rho int_S phi_k n_j dS
-// (WAMIT's relation, whose normal points out of the fluid), phi_k from FrequencySystem.
+// Radiation of N bodies meshed together (mesh.bodies) at one frequency, in infinite depth:
+// the added mass and damping of solve_frequency (frequency_solve.hpp, which states the
+// conventions) without the diffraction.
 
 #include <vector>
 
