@@ -1,6 +1,6 @@
 // The hemisphere's convergence study behind docs/validation.md (too long for ctest: about a
 // minute on two threads). Run it with
-//   build/tests/test_engine --gtest_also_run_disabled_tests \
+//   build/tests/test_engine --gtest_also_run_disabled_tests (on one line with)
 //     --gtest_filter='PanelConvergence.DISABLED_*'
 // It prints, for 64 to 2,304 panels, mu33 and lambda33 at Ka = 1 (Hulme 1982: 0.4284,
 // 0.2484), the error of A33(inf) (exactly rho V / 2), the order it shows between successive
