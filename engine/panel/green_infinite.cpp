@@ -335,7 +335,7 @@ Table build_table() {
   std::vector<double> at(static_cast<std::size_t>(tab.n));
   for (int i = 0; i < tab.n; ++i) at[static_cast<std::size_t>(i)] = unstretch(i * kStep);
   tab.node.assign(static_cast<std::size_t>(tab.n) * static_cast<std::size_t>(tab.n), Node{});
-  const double reach = kFarField + 4.0 * kStep * (1.0 + kFarField);  // the stencils' reach
+  const double reach = kFarField + 0.2;  // the stencils reach two nodes (< 0.04 apart there) out
 #pragma omp parallel for schedule(dynamic, 4)
   for (int ih = 0; ih < tab.n; ++ih)
     for (int ix = 0; ix < tab.n; ++ix) {

@@ -54,7 +54,7 @@ Direct direct(double big_x, double y) {
   const double e1 = std::exp(y), j01 = j0(1.0), j11 = j1(1.0);
   const double tail = 36.0 / -y;  // e^{tY} < 1e-15 beyond
   const int near_panels = 400;
-  const int tail_panels = static_cast<int>((tail - 2.0) * std::max(1.0, big_x) * 4.0) + 50;
+  const int tail_panels = static_cast<int>((tail - 2.0) * std::max(1.0, big_x) * 2.0) + 50;
   Direct d{};
   d.f = integrate([&](double t) { return (std::exp(t * y) * j0(t) - e1 * j01) / (t - 1.0); }, 0.0,
                   2.0, near_panels) +

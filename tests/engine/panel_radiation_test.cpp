@@ -251,4 +251,34 @@ TEST(PanelRadiation, AddedMassTendsToTheInfiniteFrequencyLimit) {
   EXPECT_LT(gap11.back(), 0.05);
 }
 
+// The limit docs/theory.md names: the source formulation fails at the eigenvalues of the
+// interior problem (phi = 0 on the hull, phi_z = K phi on the water-plane lid). For a box
+// (L, B, T) the first is sin(pi x / L) sin(pi y / B) sinh(k (z + T)), k = pi sqrt(1/L^2 + 1/B^2),
+// at K = k coth(k T): the heave damping, smooth on either side, breaks down there (and turns
+// negative, which no radiating body can do), and surge, odd in x, does not see that mode.
+TEST(PanelRadiation, IrregularFrequencyOfABoxIsWhereTheInteriorModeIs) {
+  const double l = 10.0, b = 10.0, t = 5.0;
+  const auto mesh = pn::box_mesh(l, b, t, 1.0);
+  const double k = kPi * std::sqrt(1.0 / (l * l) + 1.0 / (b * b));
+  const double k_irregular = k / std::tanh(k * t);
+  std::vector<double> b33, b11;
+  const std::vector<double> offsets = {-0.16, -0.08, 0.0, 0.08, 0.16};
+  for (const double d : offsets) {
+    const double omega = std::sqrt(k_irregular * (1.0 + d) * kG);
+    const auto r = pn::radiation_coefficients(mesh, omega, kG, kRho, {{0, 0, 0}});
+    b33.push_back(r.damping(2, 2));
+    b11.push_back(r.damping(0, 0));
+    std::printf("[radiation] box, K / K_irregular = %.2f: B33 %.4g, B11 %.4g kg/s\n", 1.0 + d,
+                b33.back(), b11.back());
+  }
+  // the value at the predicted K against the cubic through the four others
+  auto smooth = [](const std::vector<double>& v) {
+    return (-v[0] + 4.0 * v[1] + 4.0 * v[3] - v[4]) / 6.0;
+  };
+  EXPECT_LT(b33[2], 0.0);
+  EXPECT_GT(std::abs(b33[2] - smooth(b33)), 0.5 * std::abs(smooth(b33)));
+  for (const double v : {b33[0], b33[1], b33[3], b33[4]}) EXPECT_GT(v, 0.0);
+  EXPECT_NEAR(b11[2], smooth(b11), 0.02 * b11[2]);
+}
+
 }  // namespace
