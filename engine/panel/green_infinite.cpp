@@ -151,8 +151,8 @@ void far_integrals(double x, double h, double& l, double& m) {
 }
 
 // L and M over s outside the window |s - h| < c, by Gauss panels whose length grows with the
-// distance from the near-singular point s = h (first max(c, X), doubling, at most 3 where the
-// length 3); past s = h + 12 by far_integrals about that point, whose singularity is then
+// distance from the near-singular point s = h (first max(c, X), doubling, at most 3 long);
+// past s = h + 12 by far_integrals about that point, whose singularity is then
 // rho >= 12 away: its relative error ~ sqrt(2 pi rho) e^{-rho} times the weight e^{-12} there.
 void outer_integrals(double x, double h, double c, double& l, double& m) {
   const GaussRule& g = rule();

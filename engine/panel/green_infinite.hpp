@@ -11,18 +11,23 @@
 // value F(X, Y) = PV int_0^inf e^{t Y} J0(t X) / (t - 1) dt meets F_Y - F = 1/r1, whence
 //   F = -pi e^Y Y0(X) - L,   L = int_0^inf e^{-s} ds / sqrt(X^2 + (s - h)^2),
 //   F_X = pi e^Y Y1(X) + X M, M = int_0^inf e^{-s} ds / (X^2 + (s - h)^2)^{3/2},
-// (at h = 0 the first is Newman's (1985) -pi/2 (H0 + Y0)). L and M are evaluated:
+// (at h = 0 the first is Newman's (1985) -pi/2 (H0 + Y0)). wave_integral_direct evaluates L
+// and M:
 //   - far (r1 >= kFarField): by their asymptotic series int e^{-s} f = sum_n f^(n)(0), which
 //     here is sum_n n! P_n(h / r1) / r1^{n+1} (the Legendre generating function), truncated at
-//     its smallest term (relative error below 1e-10);
+//     its smallest term (relative error ~ sqrt(2 pi r1) e^{-r1}, 5e-10 at r1 = 24);
 //   - on the vertical axis (X < 1e-6 h): F = -e^{-h} Ei(h) - (X^2/4) c, F_X = -(X/2) c with
 //     c = 1/h^2 + 1/h - e^{-h} Ei(h) (the series of J0 to X^2);
 //   - elsewhere by Gauss-Legendre panels graded away from the near-singular point s = h; when
 //     X < min(h, 1) the window |s - h| < a = min(h, 1) is done analytically (its log and 1/X
 //     parts cancel against those of Y0 and Y1, combined through their small-argument series).
-// Accuracy: relative 1e-9 or better over the quarter plane (tests/engine/panel_green_test.cpp
-// checks 1e-7 against direct quadrature of the defining integral). Limits: singular only at
-// X = Y = 0 (both points on the free surface, above each other), where F ~ 2 ln r1.
+// wave_integral (and so wave_green) reads a table of the regular part F + e^Y (ln(r1 + h) +
+// r1) and its X derivative, with e^Y J0 and e^Y J1, over 0 <= X, h <= kFarField (Delhommeau's
+// way), filled once from the direct evaluation; directly beyond and below r1 = kTableNear.
+// Accuracy: the direct evaluation 1e-9 relative to max(|F|, 1/r1) over the quarter plane, the
+// table 2e-6 (tests/engine/panel_green_test.cpp checks 1e-8 and 5e-6 against direct quadrature
+// of the defining integral). Limits: infinite depth; singular only at X = Y = 0 (both points on
+// the free surface, above each other), where F ~ -ln r1.
 
 #include <complex>
 
@@ -49,7 +54,7 @@ WaveIntegral wave_integral_direct(double x, double y);
 /// Below this r1 (and at r1 >= kFarField) wave_integral evaluates directly.
 inline constexpr double kTableNear = 0.01;
 
-/// Fills the table (once; about a second of work, parallel): call it before a parallel
+/// Fills the table (once; half a second of work, parallel): call it before a parallel
 /// region that evaluates G, where a first use would fill it on one thread.
 void prepare_wave_table();
 

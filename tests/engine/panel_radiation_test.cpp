@@ -231,6 +231,35 @@ TEST(PanelRadiation, TwoBodiesAreSymmetricAndDissipative) {
   EXPECT_GT(std::abs(r.damping(8, 2)), 1e-3 * r.damping(2, 2));
 }
 
+// Two bodies far apart tend to two single bodies: each one's own block of A and B to its
+// coefficients alone (what the other scatters back falls as 1/d), the coupling blocks like the
+// ring wave, 1/sqrt(K d).
+TEST(PanelRadiation, TwoBodiesFarApartTendToTwoSingleBodies) {
+  const auto one = hemisphere(1);
+  const double omega = omega_of_ka(1.0);
+  const auto alone = pn::radiation_coefficients(one, omega, kG, kRho, {{0, 0, 0}});
+  std::vector<double> own, coupling;
+  for (const double d : {25.0, 800.0}) {
+    auto pair = one;
+    auto other = one;
+    for (auto& v : other.vertices) v += Vec3(d, 0.0, 0.0);
+    pair.append_body(other);
+    const auto r = pn::radiation_coefficients(pair, omega, kG, kRho, {{0, 0, 0}, {d, 0, 0}});
+    own.push_back(std::max(
+        (r.added_mass.topLeftCorner(6, 6) - alone.added_mass).norm() / alone.added_mass.norm(),
+        (r.damping.topLeftCorner(6, 6) - alone.damping).norm() / alone.damping.norm()));
+    coupling.push_back(std::max(r.added_mass.topRightCorner(6, 6).norm() / alone.added_mass.norm(),
+                                r.damping.topRightCorner(6, 6).norm() / alone.damping.norm()));
+    std::printf(
+        "[radiation] two hemispheres %.0f m apart: own blocks off by %.2e, coupling "
+        "%.2e (relative to one alone)\n",
+        d, own.back(), coupling.back());
+  }
+  EXPECT_GT(own[0], 0.05);  // close, they interact
+  EXPECT_LT(own[1], 0.01);  // far, each is alone
+  EXPECT_LT(coupling[1], coupling[0] / 2.0);
+}
+
 TEST(PanelRadiation, AddedMassTendsToTheInfiniteFrequencyLimit) {
   const auto mesh = hemisphere(2);
   const auto inf = pn::limit_added_mass(mesh, pn::FrequencyLimit::infinite, kRho, {{0, 0, 0}});
