@@ -11,12 +11,12 @@ namespace floatsweep::engine::panel {
 
 FrequencyResult solve_frequency(const Mesh& mesh, double omega, double g, double rho,
                                 const std::vector<core::Vec3>& refs,
-                                const std::vector<double>& headings) {
+                                const std::vector<double>& headings, const Mesh* lid) {
   if (!(omega > 0.0) || !(g > 0.0))
     throw std::invalid_argument("panel method: omega and g must be positive");
   using Cx = std::complex<double>;
   const PanelModes modes = panel_modes(mesh, refs);
-  const FrequencySystem system(mesh, modes, omega * omega / g);
+  const FrequencySystem system(mesh, modes, omega * omega / g, lid);
   const int n = mesh.size(), nh = static_cast<int>(headings.size());
 
   // the incident wave at the centroids: potential and normal velocity, per heading

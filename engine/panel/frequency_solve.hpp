@@ -11,7 +11,8 @@
 //   Haskind:     the same from the radiation potentials alone (Green's theorem on phi_S and
 //                phi_j, both radiating), X_j = i omega rho int_S (phi_I n_j - phi_j
 //                d phi_I / dn) dS: a check on the diffraction solve.
-// Integrals by the centroid rule over the panels.
+// Integrals by the centroid rule over the panels. With an interior lid (lid.hpp) the
+// irregular frequencies are removed.
 
 #include <vector>
 
@@ -29,9 +30,10 @@ struct FrequencyResult {
 };
 
 /// At angular frequency omega (rad/s) > 0, gravity g (m/s^2), water density rho (kg/m^3),
-/// rotations about reference_points_m[b] (one per body), the waves' headings in rad.
+/// rotations about reference_points_m[b] (one per body), the waves' headings in rad; the
+/// interior lid of waterplane_lid, or none.
 FrequencyResult solve_frequency(const Mesh& mesh, double omega_rad_s, double g_m_s2,
                                 double rho_kg_m3, const std::vector<core::Vec3>& reference_points_m,
-                                const std::vector<double>& headings_rad);
+                                const std::vector<double>& headings_rad, const Mesh* lid = nullptr);
 
 }  // namespace floatsweep::engine::panel

@@ -1,36 +1,51 @@
 #include "engine/panel/frequency_system.hpp"
 
+#include <cmath>
 #include <numbers>
 
 #include "engine/panel/free_surface_panel.hpp"
 
 namespace floatsweep::engine::panel {
 
-FrequencySystem::FrequencySystem(const Mesh& mesh, const PanelModes& modes, double k) : k_(k) {
-  const int n = mesh.size();
-  Eigen::MatrixXcd normal_velocity(n, n);
-  potential_.resize(n, n);
-  prepare_wave_table();
+FrequencySystem::FrequencySystem(const Mesh& mesh, const PanelModes& modes, double k,
+                                 const Mesh* lid)
+    : k_(k), hull_(mesh.size()), lid_(lid != nullptr ? lid->size() : 0) {
+  const int n = hull_ + lid_;
+  // every panel's corners and geometry, the hull's first
   std::vector<std::array<core::Vec3, 4>> corners(static_cast<std::size_t>(n));
-  for (int j = 0; j < n; ++j) corners[static_cast<std::size_t>(j)] = mesh.corners(j);
+  std::vector<PanelGeometry> geometry(modes.geometry);
+  for (int j = 0; j < hull_; ++j) corners[static_cast<std::size_t>(j)] = mesh.corners(j);
+  for (int j = 0; j < lid_; ++j) {
+    corners[static_cast<std::size_t>(hull_ + j)] = lid->corners(j);
+    PanelGeometry g = panel_geometry(*lid, j);
+    g.normal = core::Vec3(0.0, 0.0, -1.0);  // into the interior below the lid
+    geometry.push_back(g);
+  }
+  Eigen::MatrixXcd system(n, n);
+  potential_.resize(hull_, n);
+  prepare_wave_table();
 #pragma omp parallel for schedule(dynamic, 4)
   for (int i = 0; i < n; ++i) {
-    const PanelGeometry& gi = modes.geometry[static_cast<std::size_t>(i)];
+    const PanelGeometry& gi = geometry[static_cast<std::size_t>(i)];
     const Vec3c normal = gi.normal.cast<Complex>();
     for (int j = 0; j < n; ++j) {
       const auto ij = static_cast<std::size_t>(j);
       const FreeSurfaceInfluence f =
-          free_surface_influence(corners[ij], modes.geometry[ij], gi.centroid, k, i == j);
-      normal_velocity(i, j) = normal.dot(f.velocity);  // dot() conjugates its left side: real
-      potential_(i, j) = f.potential;
+          free_surface_influence(corners[ij], geometry[ij], gi.centroid, k, i == j);
+      system(i, j) = normal.dot(f.velocity);  // dot() conjugates its left side: real
+      if (i < hull_) potential_(i, j) = f.potential;
     }
-    normal_velocity(i, i) -= 2.0 * std::numbers::pi;
+    // the sheet's jump; a lid panel on z = 0 coincides with its image, which jumps as well
+    const bool on_surface = i >= hull_ && std::abs(gi.centroid.z()) < 1e-9 * (1.0 + gi.radius_m);
+    system(i, i) -= (on_surface ? 4.0 : 2.0) * std::numbers::pi;
   }
-  normal_velocity_lu_.compute(normal_velocity);
+  lu_.compute(system);
 }
 
 Eigen::MatrixXcd FrequencySystem::sources(const Eigen::MatrixXcd& normal_velocity) const {
-  return normal_velocity_lu_.solve(normal_velocity);
+  Eigen::MatrixXcd rhs = Eigen::MatrixXcd::Zero(hull_ + lid_, normal_velocity.cols());
+  rhs.topRows(hull_) = normal_velocity;
+  return lu_.solve(rhs);
 }
 
 }  // namespace floatsweep::engine::panel

@@ -7,6 +7,10 @@
 // and the potential at the centroids phi_i = sum_j sigma_j int_Sj G(x_i, xi) dS. Both
 // influence matrices are complex and dense, assembled row by row in parallel (OpenMP); the
 // first is factorised once (Eigen's partial-pivoting LU) for every right-hand side.
+// With an interior lid (lid.hpp, on z = 0) its panels carry sources too: the system grows by
+// their columns and by rows that make the vertical velocity below the lid vanish,
+// -4 pi sigma_l + sum_j sigma_j (-e_z) . int_Sj grad G(x_l, xi) dS = 0 (a panel on z = 0 and its
+// image jump together); the potentials stay those on the hull.
 
 #include <Eigen/LU>
 
@@ -17,12 +21,15 @@ namespace floatsweep::engine::panel {
 
 class FrequencySystem {
  public:
-  /// For wavenumber k = omega^2 / g (1/m) over the mesh's panels (geometry from `modes`).
-  FrequencySystem(const Mesh& mesh, const PanelModes& modes, double k_per_m);
+  /// For wavenumber k = omega^2 / g (1/m) over the mesh's panels (geometry from `modes`), and
+  /// the lid's when one is given.
+  FrequencySystem(const Mesh& mesh, const PanelModes& modes, double k_per_m,
+                  const Mesh* lid = nullptr);
 
-  /// Sources (m/s) for the columns of normal velocities (m/s) at the centroids.
+  /// Sources (m/s) for the columns of normal velocities (m/s) at the hull's centroids: the
+  /// hull's panels first, then the lid's.
   Eigen::MatrixXcd sources(const Eigen::MatrixXcd& normal_velocity) const;
-  /// The potentials at the centroids (m^2/s) of those sources.
+  /// The potentials at the hull's centroids (m^2/s) of those sources.
   Eigen::MatrixXcd potentials(const Eigen::MatrixXcd& sources) const {
     return potential_ * sources;
   }
@@ -31,8 +38,9 @@ class FrequencySystem {
 
  private:
   double k_;
+  int hull_ = 0, lid_ = 0;  // panels
   Eigen::MatrixXcd potential_;
-  Eigen::PartialPivLU<Eigen::MatrixXcd> normal_velocity_lu_;
+  Eigen::PartialPivLU<Eigen::MatrixXcd> lu_;
 };
 
 }  // namespace floatsweep::engine::panel

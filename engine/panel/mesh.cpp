@@ -59,23 +59,16 @@ PanelGeometry panel_geometry(const Mesh& mesh, int p) {
   return out;
 }
 
-namespace {
-
-// A vertex rounded to the tolerance, for matching edges across panels that do not share
-// vertex indices (GDF files carry none).
-using Key = std::tuple<long long, long long, long long>;
-Key key(const core::Vec3& x, double tol) {
+VertexKey vertex_key(const core::Vec3& x, double tol) {
   return {std::llround(x.x() / tol), std::llround(x.y() / tol), std::llround(x.z() / tol)};
 }
-
-}  // namespace
 
 MeshQuality mesh_quality(const Mesh& mesh, double tolerance_m) {
   MeshQuality q;
   q.panels = mesh.size();
   q.smallest_area_m2 = mesh.size() ? 1e300 : 0.0;
-  std::map<std::pair<Key, Key>, int> edges;
-  std::map<std::pair<Key, Key>, std::pair<core::Vec3, core::Vec3>> ends;
+  std::map<std::pair<VertexKey, VertexKey>, int> edges;
+  std::map<std::pair<VertexKey, VertexKey>, std::pair<core::Vec3, core::Vec3>> ends;
   for (int p = 0; p < mesh.size(); ++p) {
     const auto c = mesh.corners(p);
     const bool tri =
@@ -94,7 +87,7 @@ MeshQuality mesh_quality(const Mesh& mesh, double tolerance_m) {
       if (len <= tolerance_m) continue;
       longest = std::max(longest, len);
       shortest = std::min(shortest, len);
-      Key ka = key(a, tolerance_m), kb = key(b, tolerance_m);
+      VertexKey ka = vertex_key(a, tolerance_m), kb = vertex_key(b, tolerance_m);
       if (kb < ka) std::swap(ka, kb);
       ++edges[{ka, kb}];
       ends[{ka, kb}] = {a, b};

@@ -7,6 +7,7 @@
 
 #include <array>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "engine/core/types.hpp"
@@ -53,6 +54,11 @@ struct PanelGeometry {
   double radius_m = 0.0;
 };
 PanelGeometry panel_geometry(const Mesh& mesh, int p);
+
+/// A vertex rounded to a tolerance (m), for matching edges across panels that do not share
+/// vertex indices (GDF files carry none).
+using VertexKey = std::tuple<long long, long long, long long>;
+VertexKey vertex_key(const core::Vec3& x, double tolerance_m);
 
 /// What a user checks before solving: counts, the largest aspect ratio and warp, panels above
 /// the free surface, and the waterline's length (m) and its gaps (edges met once, not on z = 0).
