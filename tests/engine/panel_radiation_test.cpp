@@ -4,12 +4,13 @@
 //     mu33 = 0.4284, lambda33 = 0.2484 (A33 / rho V, B33 / rho V omega, V = 2/3 pi a^3),
 //     within 1 % after Richardson extrapolation in the panel size, with the order measured on
 //     the same meshes at omega -> infinity, where A33 = rho V / 2 exactly;
-//   - the same hemisphere over 0.4 <= Ka <= 1.7 (below its first irregular frequency, Ka ~ 2.5)
+//   - the same hemisphere over 0.4 <= Ka <= 1.6 (below its first irregular frequency, Ka ~ 2.5)
 //     against WAMIT's run in ../shared/data/hydro/wecsim_hemisphere (2,500 panels, irregular
 //     frequencies removed, depth 10 a: deep for Ka >= 0.3);
 //   - the damping against the energy the far field carries away (the Kochin function), A and
-//     B symmetric for two bodies of different shapes, and A(omega) tending to A(infinity) of
-//     limit_added_mass as omega grows.
+//     B symmetric for two bodies of different shapes, two bodies far apart tending to two
+//     single ones, and A(omega) tending to A(infinity) of limit_added_mass as omega grows;
+//   - the method's limit: a box's first irregular frequency where its interior mode puts it.
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
