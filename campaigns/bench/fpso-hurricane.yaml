@@ -51,10 +51,10 @@ environment:
 line_types:
   - {name: chain, diameter: 0.0889, mass_per_length: 164.9, weight_in_water: 1406.27,
      ea: 794.841e6, mbl: 6.515e6, cd_normal: 2.4, cd_tangential: 1.15, ca_normal: 1.0,
-     ca_tangential: 0.5}
+     ca_tangential: 0.5, fatigue: {curve: api-2sk-studless-chain}}
   - {name: polyester, diameter: 0.1079, mass_per_length: 42.0, weight_in_water: 35.7,
      ea: 690.168e6, mbl: 6.421e6, cd_normal: 1.2, cd_tangential: 0.008, ca_normal: 1.0,
-     ca_tangential: 0.0}
+     ca_tangential: 0.0, fatigue: {curve: api-2sk-polyester}}
   - {name: scr_oil_16, diameter: 0.4064, mass_per_length: 318.11, weight_in_water: 1815.71,
      ea: 6.385e+09, cd_normal: 1.0, cd_tangential: 0.01, ca_normal: 1.0, ca_tangential: 0.0}
   - {name: scr_export_16, diameter: 0.4064, mass_per_length: 283.71, weight_in_water: 1478.34,

@@ -55,6 +55,8 @@ floatsweep: 1
 #   Drag and added mass on the nominal diameter: studless chain Cd_n 2.4, Cd_t 1.15
 #   (DNV-OS-E301), Ca_n 1.0, Ca_t 0.5; polyester rope Cd_n 1.2, Cd_t 0.008 (DNV-OS-E301),
 #   Ca_n 1.0, Ca_t 0.
+#   Fatigue (floatsweep post fatigue): API RP 2SK T-N curves for studless chain (grade K4,
+#   the table's) and polyester rope, each referred to its MBL.
 # - Anchor radius 670.0 m from the turret centre (663.0 m horizontally from each fairlead,
 #   which is 1,809.2 m above the floor): the elastic catenary with the floor gives the
 #   1,201 kN pretension there (145 m of chain on the floor); the FE statics give it within
@@ -67,10 +69,10 @@ environment: {water_depth: 1828.8, water_density: 1025, gravity: 9.80665}
 line_types:
   - {name: chain, diameter: 0.0889, mass_per_length: 164.9, weight_in_water: 1406.27,
      ea: 794.841e6, mbl: 6.515e6, cd_normal: 2.4, cd_tangential: 1.15, ca_normal: 1.0,
-     ca_tangential: 0.5}
+     ca_tangential: 0.5, fatigue: {curve: api-2sk-studless-chain}}
   - {name: polyester, diameter: 0.1079, mass_per_length: 42.0, weight_in_water: 35.7,
      ea: 690.168e6, mbl: 6.421e6, cd_normal: 1.2, cd_tangential: 0.008, ca_normal: 1.0,
-     ca_tangential: 0.0}
+     ca_tangential: 0.0, fatigue: {curve: api-2sk-polyester}}
 bodies:
   - name: fpso
     mass: 240.869e6
