@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "engine/core/errors.hpp"
+#include "io/atomic_text.hpp"
 #include "io/text_file.hpp"
 
 namespace floatsweep::io {
@@ -141,34 +142,18 @@ GdfFile read_gdf(const std::string& path) {
 
 void write_gdf(const std::string& path, const engine::panel::Mesh& mesh, const std::string& header,
                double ulen_m, double gravity_m_s2) {
-  const std::string tmp = path + ".part";
-  {
-    std::ofstream f(tmp);
-    if (!f) throw core::FileError(path, "cannot be written: " + std::string(std::strerror(errno)));
-    char buf[160];
-    f << header << '\n';
-    std::snprintf(buf, sizeof buf, "%.10g %.10g   ULEN GRAV\n0 0   ISX ISY\n%d   NPAN\n", ulen_m,
-                  gravity_m_s2, mesh.size());
-    f << buf;
-    for (int p = 0; p < mesh.size(); ++p) {
-      for (const auto& x : mesh.corners(p)) {
-        std::snprintf(buf, sizeof buf, "%.12g %.12g %.12g\n", x.x(), x.y(), x.z());
-        f << buf;
-      }
-    }
-    f.flush();
-    if (!f) {
-      std::error_code ec;
-      std::filesystem::remove(tmp, ec);
-      throw core::FileError(path, "could not be written completely");
+  std::string text = header + '\n';
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "%.10g %.10g   ULEN GRAV\n0 0   ISX ISY\n%d   NPAN\n", ulen_m,
+                gravity_m_s2, mesh.size());
+  text += buf;
+  for (int p = 0; p < mesh.size(); ++p) {
+    for (const auto& x : mesh.corners(p)) {
+      std::snprintf(buf, sizeof buf, "%.12g %.12g %.12g\n", x.x(), x.y(), x.z());
+      text += buf;
     }
   }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::filesystem::remove(tmp, ec);
-    throw core::FileError(path, "cannot be replaced: " + ec.message());
-  }
+  write_text_atomically(path, text);
 }
 
 }  // namespace floatsweep::io

@@ -1,0 +1,23 @@
+#pragma once
+// Writer of WAMIT numeric-output files from an engine::hydro::HydroDatabase: what
+// io::read_wamit reads back (docs/hydro-data.md), with the conventions of the WAMIT User
+// Manual v7 (sections 3.1 to 3.3 and 3.9 for the normalisations, 5.2 and 5.6 for the layouts).
+
+#include <string>
+
+#include "engine/hydro/hydro_database.hpp"
+
+namespace floatsweep::io {
+
+/// Writes ROOT.1 (added mass and damping; A(0) as PER = -1 and A(inf) as PER = 0 when the
+/// database has them), ROOT.3 (the excitation, whatever its source, when present) and
+/// ROOT.hst (when the database has hydrostatics), non-dimensionalised with db.ulen_m,
+/// db.rho_kg_m3 and db.g_m_s2. Periods PER = 2 pi / omega (s) and every number carry 17
+/// significant digits, so read_wamit with the same ULEN, rho and g gives the database back to
+/// rounding. Every entry of every matrix is written (no sparse rows). Each file replaces its
+/// predecessor atomically. Throws core::FileError when a file cannot be written, and
+/// std::invalid_argument for a database that is not consistent (no body, matrix sizes other
+/// than 6N, non-positive ULEN, rho or g, a non-positive frequency).
+void write_wamit(const std::string& root, const engine::hydro::HydroDatabase& db);
+
+}  // namespace floatsweep::io
