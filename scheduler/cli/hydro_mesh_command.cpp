@@ -4,11 +4,10 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
-#include <numbers>
 #include <sstream>
 
 #include "engine/panel/hydrostatics.hpp"
-#include "engine/panel/shapes.hpp"
+#include "engine/panel/shape_spec.hpp"
 #include "io/gdf.hpp"
 #include "io/json_writer.hpp"
 #include "scheduler/cli/commands.hpp"
@@ -30,51 +29,30 @@ std::string list(const std::vector<double>& v) {
   return s.str();
 }
 
-int panels_for(double length_m, double size_m) {
-  return std::max(1, static_cast<int>(std::ceil(length_m / size_m - 1e-9)));
-}
-
 }  // namespace
 
 int hydro_mesh_command(const HydroMeshArgs& a) {
   namespace pn = engine::panel;
   pn::Mesh mesh;
   std::string what;
-  auto positive = [](const std::vector<double>& v, std::size_t n) {
-    for (std::size_t i = 0; i < n; ++i)
-      if (!(v[i] > 0) || !std::isfinite(v[i])) return false;
-    return true;
-  };
-  if (!a.box.empty()) {
-    if (!positive(a.box, 3)) return bad("--box", "L B T > 0 (m)", list(a.box));
-    const double size = a.size_m > 0 ? a.size_m : std::min({a.box[0], a.box[1], a.box[2]}) / 8;
-    mesh = pn::box_mesh(a.box[0], a.box[1], a.box[2], size);
-    what = "box " + list(a.box) + " m";
-  } else if (!a.cylinder.empty()) {
-    if (!positive(a.cylinder, 2)) return bad("--cylinder", "R T > 0 (m)", list(a.cylinder));
-    const double r = a.cylinder[0];
-    const int around =
-        a.size_m > 0 ? std::max(3, panels_for(2 * std::numbers::pi * r, a.size_m)) : 48;
-    mesh = pn::cylinder_mesh(r, a.cylinder[1], around);
-    what = "vertical cylinder R T " + list(a.cylinder) + " m";
-  } else if (!a.hemisphere.empty()) {
-    if (!positive(a.hemisphere, 1)) return bad("--hemisphere", "R > 0 (m)", list(a.hemisphere));
-    const double r = a.hemisphere[0];
-    const int around =
-        a.size_m > 0 ? std::max(3, panels_for(2 * std::numbers::pi * r, a.size_m)) : 64;
-    mesh = pn::hemisphere_mesh(r, around, std::max(1, around / 4));
-    what = "hemisphere R " + list(a.hemisphere) + " m";
-  } else if (!a.ship.empty()) {
-    const pn::ShipParticulars s{a.ship[0], a.ship[1], a.ship[2], a.ship[3], a.ship[4]};
-    if (!positive(a.ship, 5) || !(s.c_m <= 1) || !(s.c_b < s.c_m))
-      return bad("--ship", "L_pp B T > 0 (m) and 0 < C_b < C_m <= 1", list(a.ship));
-    if (!(pn::ship_bilge_radius(s) <= std::min(s.b_m / 2, s.t_m)))
-      return bad("--ship", "C_m large enough for a bilge radius within B/2 and T", list(a.ship));
-    const double size = a.size_m > 0 ? a.size_m : s.t_m / 4;
-    mesh = pn::ship_mesh(s, std::max(2, panels_for(s.l_pp_m, size)),
-                         std::max(3, panels_for(s.b_m / 2 + s.t_m, size)));
-    what = "ship L_pp B T C_b C_m " + list(a.ship);
-  } else {
+  const std::pair<const char*, const std::vector<double>*> given[] = {
+      {"--box", &a.box},
+      {"--cylinder", &a.cylinder},
+      {"--hemisphere", &a.hemisphere},
+      {"--ship", &a.ship}};
+  const pn::Shape shapes[] = {pn::Shape::box, pn::Shape::cylinder, pn::Shape::hemisphere,
+                              pn::Shape::ship};
+  bool generated = false;
+  for (std::size_t k = 0; k < 4 && !generated; ++k) {
+    if (given[k].second->empty()) continue;
+    const pn::ShapeSpec spec{shapes[k], *given[k].second, a.size_m};
+    if (const std::string p = pn::shape_problem(spec); !p.empty())
+      return bad(given[k].first, p, list(spec.dims));
+    mesh = pn::shape_mesh(spec);
+    what = pn::shape_description(spec);
+    generated = true;
+  }
+  if (!generated) {
     mesh = io::read_gdf(a.gdf).mesh;
     what = a.gdf;
   }

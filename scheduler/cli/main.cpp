@@ -8,6 +8,7 @@
 
 #include "scheduler/cli/commands.hpp"
 #include "scheduler/cli/exit_codes.hpp"
+#include "scheduler/cli/hydro_solve_command.hpp"
 #include "scheduler/cli/post_command.hpp"
 
 namespace cli = floatsweep::scheduler::cli;
@@ -81,6 +82,33 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   mesh_cmd->add_option("-o,--output", mesh.output_path, "GDF file to write");
   mesh_cmd->add_flag("--json", mesh.json, "JSON on stdout");
+
+  cli::HydroSolveArgs solve;
+  for (int k = 0; k < argc; ++k) solve.command_line += (k ? " " : "") + std::string(argv[k]);
+  auto* solve_cmd = hydro_cmd->add_subcommand(
+      "solve",
+      "Added mass, damping, excitation and hydrostatics by the built-in panel method (infinite "
+      "depth), written as WAMIT files ROOT.1 .3 .hst and a record ROOT.json");
+  solve_cmd->add_option("inputs", solve.inputs, "Meshes (.gdf) or bodies files (.yaml)")
+      ->required();
+  solve_cmd->add_option("-o,--output", solve.output_root, "File root of the WAMIT files")
+      ->required();
+  solve_cmd
+      ->add_option("--frequencies", solve.frequencies,
+                   "Wave frequencies (rad/s), or START:STOP:COUNT")
+      ->required();
+  solve_cmd->add_option("--headings", solve.headings_deg, "Wave headings (deg; default 0)");
+  solve_cmd->add_option("--depth", solve.depth,
+                        "inf (default), or a depth (m) deep for every frequency (k h >= pi)");
+  solve_cmd->add_flag("--lid", solve.lid, "Remove the irregular frequencies (interior lid)");
+  solve_cmd->add_option("--rho", solve.rho_kg_m3, "Water density (kg/m^3)")
+      ->check(CLI::PositiveNumber);
+  solve_cmd->add_option("--g", solve.g_m_s2, "Gravity (m/s^2)")->check(CLI::PositiveNumber);
+  solve_cmd->add_option("--ulen", solve.ulen_m, "WAMIT length scale of the files (m)")
+      ->check(CLI::PositiveNumber);
+  solve_cmd->add_option("--positions", solve.positions,
+                        "x y yaw (m, m, deg) of every body, in order (replaces the files')");
+  solve_cmd->add_flag("--quiet", solve.quiet, "No progress on stderr");
 
   auto* validate_cmd = app.add_subcommand("validate", "Check a case or campaign file; run nothing");
   validate_cmd->add_option("file", validate_file, "Case or campaign file (YAML)")->required();
@@ -161,6 +189,7 @@ int main(int argc, char** argv) {
   if (*validate_cmd) return cli::guarded([&] { return cli::validate_command(validate_file); });
   if (*inspect_cmd) return cli::guarded([&] { return cli::hydro_inspect_command(hydro); });
   if (*mesh_cmd) return cli::guarded([&] { return cli::hydro_mesh_command(mesh); });
+  if (*solve_cmd) return cli::guarded([&] { return cli::hydro_solve_command(solve); });
   // Not guarded here: every MPI rank runs it, and only the master reports errors.
   if (*campaign_cmd) return cli::campaign_command(campaign);
   return cli::kBadInput;

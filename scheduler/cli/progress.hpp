@@ -8,18 +8,41 @@
 
 namespace floatsweep::scheduler::cli {
 
-class ProgressMeter {
- public:
-  explicit ProgressMeter(std::string label, bool quiet);
-  ~ProgressMeter();
-  void update(double t_s, double t_end_s);
+/// The pacing both meters share: whether a line is due now, and the line's start and end.
+class PacedLine {
+ protected:
+  explicit PacedLine(bool quiet);
+  ~PacedLine();
+  /// Seconds since the start when a line is due (finished: the last line), else a negative.
+  double due(bool finished);
+  const char* start() const { return tty_ ? "\r" : ""; }
+  const char* end() const { return tty_ ? "   " : "\n"; }
 
  private:
-  std::string label_;
   bool quiet_;
   bool tty_;
   bool printed_ = false;
   std::chrono::steady_clock::time_point start_, last_;
+};
+
+class ProgressMeter : PacedLine {
+ public:
+  explicit ProgressMeter(std::string label, bool quiet);
+  void update(double t_s, double t_end_s);
+
+ private:
+  std::string label_;
+};
+
+/// Progress of a count of like tasks (the frequencies of `hydro solve`): a bar, done / total
+/// and the ETA from the mean time per task.
+class CountMeter : PacedLine {
+ public:
+  CountMeter(std::string label, std::string unit, bool quiet);
+  void update(int done, int total);
+
+ private:
+  std::string label_, unit_;
 };
 
 }  // namespace floatsweep::scheduler::cli

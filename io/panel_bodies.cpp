@@ -1,0 +1,94 @@
+#include "io/panel_bodies.hpp"
+
+#include <filesystem>
+
+#include "engine/panel/shape_spec.hpp"
+#include "io/gdf.hpp"
+#include "io/text_file.hpp"
+#include "io/yaml_access.hpp"
+
+namespace floatsweep::io {
+
+namespace {
+
+namespace pn = engine::panel;
+
+bool has_extension(const std::string& path, std::initializer_list<const char*> extensions) {
+  const std::string e = std::filesystem::path(path).extension().string();
+  for (const char* x : extensions)
+    if (e == x) return true;
+  return false;
+}
+
+PanelBody read_body(const YamlNode& b, std::size_t index, const std::filesystem::path& folder) {
+  b.expect_map("a mapping of body keys");
+  b.check_keys(
+      {"name", "box", "cylinder", "hemisphere", "ship", "gdf", "size", "position", "reference_z"},
+      "(keys of a hydro solve body)");
+  PanelBody out;
+  out.name = b.has("name") ? b.required_string("name") : "body " + std::to_string(index + 1);
+  const std::string kind =
+      b.exactly_one_of({"box", "cylinder", "hemisphere", "ship", "gdf"}, "the body's mesh");
+  const std::optional<double> size = b.optional_positive("size", "m");
+  if (kind == "gdf") {
+    if (size) b.key_node("size").fail("no 'size' with a GDF mesh (its panels are given)", "'size'");
+    std::filesystem::path p = b.required_string("gdf", "a GDF file");
+    if (p.is_relative()) p = folder / p;
+    out.mesh = read_gdf(p.string()).mesh;
+    out.source = p.string();
+  } else {
+    const pn::Shape shape = kind == "box"          ? pn::Shape::box
+                            : kind == "cylinder"   ? pn::Shape::cylinder
+                            : kind == "hemisphere" ? pn::Shape::hemisphere
+                                                   : pn::Shape::ship;
+    const YamlNode dims = b.at(kind);
+    pn::ShapeSpec spec{shape, {}, size.value_or(0.0)};
+    const std::size_t n = pn::shape_dimension_count(shape);
+    if (n == 1 && dims.is_scalar()) {
+      spec.dims = {dims.as_number("m")};
+    } else {
+      spec.dims = dims.as_numbers(n);
+    }
+    if (const std::string problem = pn::shape_problem(spec); !problem.empty()) dims.fail(problem);
+    out.mesh = pn::shape_mesh(spec);
+    out.source = pn::shape_description(spec);
+  }
+  if (b.has("position")) {
+    const auto pos = b.at("position").as_numbers(3, "m, m, deg");
+    out.position = core::Vec3(pos[0], pos[1], pos[2]);
+    out.positioned = true;
+  } else {
+    out.position = core::Vec3::Zero();
+  }
+  out.reference_z_m = b.number_or("reference_z", 0.0, "m");
+  return out;
+}
+
+}  // namespace
+
+std::vector<PanelBody> read_panel_bodies(const std::string& path) {
+  if (has_extension(path, {".gdf", ".GDF"})) {
+    PanelBody b;
+    b.name = std::filesystem::path(path).stem().string();
+    b.source = path;
+    b.mesh = read_gdf(path).mesh;
+    b.position = core::Vec3::Zero();
+    return {b};
+  }
+  if (!has_extension(path, {".yaml", ".yml"}))
+    throw core::InputError(core::SourceLocation{path, 0, 0, ""},
+                           "a mesh file: .gdf, or a bodies file .yaml / .yml",
+                           "'" + std::filesystem::path(path).extension().string() + "'");
+  const YamlNode root(parse_yaml(read_text_file(path), path), path, "");
+  root.expect_map("a mapping with the key 'bodies'");
+  root.check_keys({"bodies"}, "(keys of a hydro solve bodies file)");
+  const std::vector<YamlNode> items =
+      root.at("bodies", "a list of bodies").items("a list of bodies");
+  if (items.empty()) root.at("bodies").fail("at least one body", "an empty list");
+  const std::filesystem::path folder = std::filesystem::path(path).parent_path();
+  std::vector<PanelBody> out;
+  for (std::size_t i = 0; i < items.size(); ++i) out.push_back(read_body(items[i], i, folder));
+  return out;
+}
+
+}  // namespace floatsweep::io

@@ -1,0 +1,226 @@
+// floatsweep hydro solve: bodies (io/panel_bodies) placed and meshed together, the panel
+// method's coefficients (engine/panel/coefficient_set), written as WAMIT files
+// (io/wamit_writer) and a JSON record of the inputs.
+
+#include "scheduler/cli/hydro_solve_command.hpp"
+
+#include <omp.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <numbers>
+#include <sstream>
+
+#include "engine/hydro/panel_database.hpp"
+#include "engine/panel/coefficient_set.hpp"
+#include "io/atomic_text.hpp"
+#include "io/json_writer.hpp"
+#include "io/panel_bodies.hpp"
+#include "io/wamit_writer.hpp"
+#include "io/yaml_access.hpp"
+#include "scheduler/cli/commands.hpp"
+#include "scheduler/cli/exit_codes.hpp"
+#include "scheduler/cli/progress.hpp"
+
+namespace floatsweep::scheduler::cli {
+
+namespace {
+
+namespace pn = engine::panel;
+
+/// Infinite depth stands for a depth h only where k h >= pi (h at least half a wavelength:
+/// tanh(k h) > 0.996, the dispersion relation within 0.4 %).
+constexpr double kDeepKh = std::numbers::pi;
+
+int bad(const std::string& option, const std::string& expected, const std::string& found) {
+  std::cerr << "floatsweep: error: hydro solve " << option << ": expected " << expected
+            << ", found " << found << '\n';
+  return kBadInput;
+}
+
+/// The frequencies of --frequencies, or an empty list with `error` set.
+std::vector<double> parse_frequencies(const std::vector<std::string>& items, std::string& error) {
+  std::vector<double> out;
+  for (const std::string& item : items) {
+    std::vector<std::string> parts;
+    std::stringstream s(item);
+    for (std::string p; std::getline(s, p, ':');) parts.push_back(p);
+    double a = 0, b = 0, n = 0;
+    if (parts.size() == 1 && io::parse_number(parts[0], a) && a > 0) {
+      out.push_back(a);
+      continue;
+    }
+    if (parts.size() == 3 && io::parse_number(parts[0], a) && io::parse_number(parts[1], b) &&
+        io::parse_number(parts[2], n) && a > 0 && b > a && n >= 2 && n == std::floor(n)) {
+      for (int k = 0; k < static_cast<int>(n); ++k) out.push_back(a + (b - a) * k / (n - 1));
+      continue;
+    }
+    error = "'" + item + "'";
+    return {};
+  }
+  return out;
+}
+
+std::string format(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
+/// Body b's mesh turned by its yaw and moved to (x, y).
+pn::Mesh placed(const io::PanelBody& b) {
+  pn::Mesh m = b.mesh;
+  const double yaw = b.position.z() * std::numbers::pi / 180.0;
+  const double c = std::cos(yaw), s = std::sin(yaw);
+  for (auto& v : m.vertices)
+    v = core::Vec3(b.position.x() + c * v.x() - s * v.y(), b.position.y() + s * v.x() + c * v.y(),
+                   v.z());
+  return m;
+}
+
+}  // namespace
+
+int hydro_solve_command(const HydroSolveArgs& a) {
+  std::string error;
+  const std::vector<double> omegas = parse_frequencies(a.frequencies, error);
+  if (omegas.empty())
+    return bad("--frequencies", "frequencies > 0 (rad/s), or START:STOP:COUNT",
+               error.empty() ? "nothing" : error);
+  double depth = INFINITY;
+  if (a.depth != "inf" && a.depth != "infinite") {
+    if (!io::parse_number(a.depth, depth) || !(depth > 0))
+      return bad("--depth", "inf, or a depth > 0 (m)", "'" + a.depth + "'");
+    const double w_min = *std::min_element(omegas.begin(), omegas.end());
+    const double kh = w_min * w_min / a.g_m_s2 * depth;
+    if (kh < kDeepKh) {
+      const double w_deep = std::sqrt(kDeepKh * a.g_m_s2 / depth);
+      std::cerr << "floatsweep: error: hydro solve --depth " << a.depth
+                << ": finite depth is not implemented; the infinite-depth Green function stands "
+                   "for it only where k h >= pi at every frequency (half a wavelength of water), "
+                   "and here k h = "
+                << format(kh) << " at " << format(w_min) << " rad/s. Give frequencies of at least "
+                << format(w_deep)
+                << " rad/s, or --depth inf to accept the deep-water "
+                   "approximation.\n";
+      return kBadInput;
+    }
+  }
+
+  std::vector<io::PanelBody> bodies;
+  for (const std::string& input : a.inputs)
+    for (auto& b : io::read_panel_bodies(input)) bodies.push_back(std::move(b));
+  if (!a.positions.empty()) {
+    if (a.positions.size() != 3 * bodies.size())
+      return bad("--positions",
+                 "x y yaw (m, m, deg) for each of the " + std::to_string(bodies.size()) + " bodies",
+                 std::to_string(a.positions.size()) + " numbers");
+    for (std::size_t b = 0; b < bodies.size(); ++b) {
+      bodies[b].position =
+          core::Vec3(a.positions[3 * b], a.positions[3 * b + 1], a.positions[3 * b + 2]);
+      bodies[b].positioned = true;
+    }
+  }
+  pn::Mesh mesh;
+  mesh.bodies.clear();
+  pn::CoefficientRequest rq;
+  for (const auto& b : bodies) {
+    mesh.append_body(placed(b));
+    rq.reference_points_m.emplace_back(b.position.x(), b.position.y(), b.reference_z_m);
+  }
+  rq.omega_rad_s = omegas;
+  for (double h : a.headings_deg) rq.headings_rad.push_back(h * std::numbers::pi / 180.0);
+  rq.g_m_s2 = a.g_m_s2;
+  rq.rho_kg_m3 = a.rho_kg_m3;
+  if (a.lid) {
+    double area = 0;
+    for (int p = 0; p < mesh.size(); ++p) area += pn::panel_geometry(mesh, p).area_m2;
+    rq.lid_size_m = std::sqrt(area / mesh.size());
+  }
+  if (!a.quiet)
+    std::fprintf(stderr,
+                 "hydro solve: %zu %s, %d panels, %zu frequencies, %zu headings, %d threads\n",
+                 bodies.size(), bodies.size() == 1 ? "body" : "bodies", mesh.size(), omegas.size(),
+                 a.headings_deg.size(), omp_get_max_threads());
+  const auto start = std::chrono::steady_clock::now();
+  pn::CoefficientSet set;
+  {
+    CountMeter meter("hydro solve", "frequencies", a.quiet);
+    set = pn::solve_coefficients(mesh, rq, [&](int done, int total) { meter.update(done, total); });
+  }
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  io::write_wamit(a.output_root, engine::hydro::panel_database(set, rq, a.ulen_m));
+
+  // the largest gap between the diffraction and Haskind excitations, per body, forces and
+  // moments apart, against the largest |X| of each over the frequencies and headings (a
+  // moment that passes through zero at one frequency is no measure there)
+  double haskind = 0.0;
+  for (std::size_t b = 0; b < bodies.size(); ++b)
+    for (int part = 0; part < 2; ++part) {
+      double scale = 0.0, gap = 0.0;
+      for (const auto& r : set.frequencies)
+        for (Eigen::Index h = 0; h < r.excitation.cols(); ++h) {
+          const auto at = static_cast<Eigen::Index>(6 * b + 3 * part);
+          scale = std::max(scale, r.excitation.col(h).segment(at, 3).norm());
+          gap = std::max(gap, (r.excitation - r.haskind_excitation).col(h).segment(at, 3).norm());
+        }
+      if (scale > 0) haskind = std::max(haskind, gap / scale);
+    }
+
+  io::JsonWriter j;
+  j.begin_object();
+  j.key("program").string(std::string("floatsweep ") + version());
+  j.key("command").string(a.command_line);
+  j.key("method").string(
+      "constant-panel source method, infinite-depth free-surface Green function");
+  j.key("depth").string(std::isinf(depth) ? "infinite"
+                                          : "infinite (standing for " + a.depth +
+                                                " m, k h >= pi at every frequency)");
+  j.key("rho_kg_m3").number(a.rho_kg_m3);
+  j.key("g_m_s2").number(a.g_m_s2);
+  j.key("ulen_m").number(a.ulen_m);
+  j.key("panels").integer(mesh.size());
+  j.key("lid_panels").integer(set.lid_panels);
+  j.key("frequencies_rad_s").begin_array();
+  for (double w : omegas) j.number(w);
+  j.end_array();
+  j.key("headings_deg").begin_array();
+  for (double h : a.headings_deg) j.number(h);
+  j.end_array();
+  j.key("bodies").begin_array();
+  for (std::size_t b = 0; b < bodies.size(); ++b) {
+    j.begin_object();
+    j.key("name").string(bodies[b].name);
+    j.key("mesh").string(bodies[b].source);
+    j.key("panels").integer(bodies[b].mesh.size());
+    j.key("position").begin_array();
+    for (int k = 0; k < 3; ++k) j.number(bodies[b].position(k));
+    j.end_array();
+    j.key("reference_point_m").begin_array();
+    for (int k = 0; k < 3; ++k) j.number(rq.reference_points_m[b](k));
+    j.end_array();
+    j.end_object();
+  }
+  j.end_array();
+  j.key("body_positions").begin_array();
+  for (const auto& b : bodies) {
+    j.begin_array();
+    for (int k = 0; k < 3; ++k) j.number(b.position(k));
+    j.end_array();
+  }
+  j.end_array();
+  j.key("haskind_gap").number(haskind);
+  j.key("seconds").number(seconds);
+  j.key("threads").integer(omp_get_max_threads());
+  j.end_object();
+  io::write_text_atomically(a.output_root + ".json", j.str() + "\n");
+  if (!a.quiet)
+    std::fprintf(stderr,
+                 "hydro solve: %.1f s; |X - X_Haskind| / |X| <= %.2g; written %s.1 .3 .hst .json\n",
+                 seconds, haskind, a.output_root.c_str());
+  return kOk;
+}
+
+}  // namespace floatsweep::scheduler::cli
