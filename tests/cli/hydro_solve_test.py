@@ -10,10 +10,13 @@ positions a case's `body_positions` takes; a mesh given as GDF (written by `hydr
 gives the coefficients of the same box described in YAML; two bodies make a 12-mode set,
 placed by --positions; a finite depth shallower than k h = pi at some frequency, a bad
 frequency, a wrong count of --positions and a misspelt key exit 2 naming the problem, and
-write nothing.
+write nothing. The shipped spar set (campaigns/examples/hydro/spar.*) has the C33 of its
+water plane (pi R^2 less the 2.3 % its 16 sides cut off) and its record's command, and the example that uses
+it (campaigns/examples/spar-jonswap.yaml) runs from the repository alone.
 """
 
 import json
+import math
 import os
 import sys
 import tempfile
@@ -102,6 +105,20 @@ def main():
         check("refused: nothing written", not any(n.startswith("never") for n in os.listdir(tmp)))
         r = run(base + [bodies, "--depth", "200", "-o", root + "_deep"])
         check("a depth deep for every frequency is accepted", r.returncode == 0, r.stderr)
+
+        src = os.environ.get("FLOATSWEEP_SOURCE_DIR", os.path.dirname(os.path.dirname(HERE)))
+        spar = os.path.join(src, "campaigns", "examples", "hydro", "spar")
+        hst = [x for x in rows(spar + ".hst") if int(x[0]) == 3 and int(x[1]) == 3]
+        c33 = math.pi * 18.595 ** 2
+        check("shipped spar: C33bar pi R^2 within its 16 sides' 2.5 %",
+              hst and 0.97 < hst[0][2] / c33 < 1.0, hst)
+        rec = json.load(open(spar + ".json"))
+        check("shipped spar: the record has its command",
+              "hydro solve spar-bodies.yaml" in rec["command"] and rec["lid_panels"] > 0, rec)
+        case = os.path.join(src, "campaigns", "examples", "spar-jonswap.yaml")
+        check("spar example: no shared data", "shared" not in open(case).read().split("name:")[1])
+        r = run([fs, "run", case, "-o", os.path.join(tmp, "spar.h5"), "--quiet"])
+        check("spar example: runs", r.returncode == 0, r.stderr)
     return TALLY.summary()
 
 
