@@ -12,6 +12,7 @@ namespace {
 
 void read_time_stepping(const YamlNode& a, model::Analysis& an, bool with_lines) {
   an.duration_s = a.required_positive("duration", "s");
+  an.duration_where = a.at("duration", "s").where();
   const YamlNode dt = a.at("time_step", "s");
   an.time_step_s = dt.as_positive("s");
   if (an.time_step_s > an.duration_s)

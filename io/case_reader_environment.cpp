@@ -70,6 +70,7 @@ model::Waves read_waves(const YamlNode& w) {
                     "tp = " + format_number(waves.tp_s) +
                         " s, 2 pi / tp = " + format_number(omega_p) + " rad/s");
   waves.components = static_cast<int>(w.integer_or("components", kComponentsDefault, 1));
+  waves.components_where = w.find("components") ? w.find("components")->where() : w.where();
   waves.seed =
       static_cast<std::uint64_t>(w.integer_or("seed", 1, 0, std::numeric_limits<long long>::max()));
   return waves;
@@ -177,6 +178,7 @@ std::vector<model::HydroSet> read_hydro(const YamlNode& list, const std::string&
     if (std::find(exts.begin(), exts.end(), ext) != exts.end())
       w.fail("a WAMIT path without extension (e.g. 'hydro/tandem')", "'" + path + "'");
     h.wamit_path = resolve_path(base_dir, path);
+    h.wamit_where = w.where();
     h.length_scale_m = item.positive_or("length_scale", 1.0, "m, WAMIT ULEN");
     h.memory_s = item.positive_or("memory", 60.0, "s, length of the radiation memory");
     sets.push_back(std::move(h));

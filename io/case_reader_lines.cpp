@@ -12,10 +12,6 @@ namespace floatsweep::io::detail {
 
 namespace {
 
-// Strain a line type without an MBL may take between two fixed ends (-): well past any
-// working strain of chain, wire or polyester (a few per cent), below rubber.
-constexpr double kMaxStrainWithoutMbl = 0.10;
-
 std::vector<std::string> body_names(const model::Case& c) {
   std::vector<std::string> out;
   for (const auto& b : c.bodies) out.push_back(b.name);
@@ -130,6 +126,7 @@ model::Line read_line(const YamlNode& item, const model::Case& c, const std::str
   std::vector<std::string> types;
   for (const auto& t : c.line_types) types.push_back(t.name);
   const YamlNode segs = item.at("segments", "a list of {type, length, elements}, from end_a");
+  line.segments_where = segs.where();
   const auto list = segs.items("a list of segments {type, length, elements}, from end_a");
   if (list.empty()) segs.fail("at least one segment", "an empty list");
   double total_m = 0.0;
@@ -141,10 +138,11 @@ model::Line read_line(const YamlNode& item, const model::Case& c, const std::str
     seg.type = require_name(s.at("type", "the name of a line type"), types, "line type");
     seg.length_m = s.required_positive("length", "m, unstretched");
     seg.elements = static_cast<int>(s.required_integer("elements", 1, "elements"));
+    seg.elements_where = s.at("elements", "elements").where();
     total_m += seg.length_m;
     line.segments.push_back(std::move(seg));
   }
-  int total_elements = 0;
+  long long total_elements = 0;
   for (const auto& seg : line.segments) total_elements += seg.elements;
   auto type_of = [&](const model::Segment& seg) -> const model::LineType& {
     return *std::find_if(c.line_types.begin(), c.line_types.end(),
@@ -217,19 +215,12 @@ model::Line read_line(const YamlNode& item, const model::Case& c, const std::str
   }
   // Two fixed ends: a taut line may be shorter than their distance (pretension), but not so
   // short that it would have to stretch past its breaking strain MBL / EA (past
-  // kMaxStrainWithoutMbl where the type gives no MBL).
+  // model::kMaxStrainWithoutMbl where the type gives no MBL).
   const auto fixed = [](const model::LineEnd& e) { return e.kind != model::LineEndKind::body; };
   if (fixed(line.end_a) && fixed(line.end_b)) {
     const double d = (line.end_a.point_m - line.end_b.point_m).norm();
-    double reach_m = 0.0;
     bool all_mbl = true;
-    for (const auto& seg : line.segments) {
-      const auto& type = *std::find_if(c.line_types.begin(), c.line_types.end(),
-                                       [&](const auto& t) { return t.name == seg.type; });
-      all_mbl = all_mbl && type.mbl_n.has_value();
-      const double strain = type.mbl_n ? *type.mbl_n / type.ea_n : kMaxStrainWithoutMbl;
-      reach_m += seg.length_m * (1.0 + strain);
-    }
+    const double reach_m = model::line_reach_m(line, c.line_types, &all_mbl);
     if (reach_m < d * (1.0 - 1e-9))
       segs.fail("a line that reaches its fixed ends " + format_number(d) +
                     " m apart without breaking (a line too short to reach its ends: " +

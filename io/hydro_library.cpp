@@ -1,5 +1,6 @@
 #include "io/hydro_library.hpp"
 
+#include <filesystem>
 #include <memory>
 #include <string>
 
@@ -37,6 +38,11 @@ void check_bodies(const model::Case& c, const engine::hydro::HydroLibrary& libra
 engine::hydro::HydroLibrary load_hydro(const model::Case& c) {
   engine::hydro::HydroLibrary out;
   for (const auto& set : c.hydro) {
+    std::error_code ec;
+    if (!std::filesystem::exists(set.wamit_path + ".1", ec))
+      throw core::InputError(set.wamit_where,
+                             "the root of a WAMIT data set (at least ROOT.1 must exist)",
+                             "no file " + set.wamit_path + ".1");
     out[set.name] = std::make_shared<const engine::hydro::HydroDatabase>(
         read_wamit(set.wamit_path, set.length_scale_m, c.environment.water_density_kg_m3,
                    c.environment.gravity_m_s2));

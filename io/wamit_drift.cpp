@@ -69,7 +69,8 @@ void read_mean_drift(const Table& t, engine::hydro::MeanDriftSource source,
   }
   if (bidirectional > 0)
     db.notes.push_back(t.path + ": " + std::to_string(bidirectional) +
-                       " rows with BETA1 != BETA2 (bidirectional) skipped");
+                       " rows with BETA1 != BETA2 (bidirectional, for crossing seas) not used: "
+                       "this version takes the unidirectional rows only");
   if (limit_rows > 0)
     db.notes.push_back(t.path + ": " + std::to_string(limit_rows) + " rows at PER <= 0 skipped");
   db.mean_drift = std::move(md);

@@ -4,6 +4,7 @@
 // (rotation-rotation), by mode index modulo 6. The file holds the buoyancy terms, and the
 // -m g z_G terms only for the centre of gravity WAMIT was given: none is added here.
 
+#include <algorithm>
 #include <cmath>
 
 #include "io/wamit_internal.hpp"
@@ -27,6 +28,23 @@ void read_hydrostatics(const Table& t, engine::hydro::HydroDatabase& db) {
           "a second row for I = " + std::to_string(i + 1) + ", J = " + std::to_string(j + 1));
     seen[key] = true;
     c(i, j) = rho_g * std::pow(db.ulen_m, hydrostatic_power(i, j)) * cbar;
+  }
+  // WAMIT writes every (I, J), zeros included: a row short is a truncated file.
+  if (t.rows.empty())
+    throw core::InputError(
+        core::SourceLocation{t.path, 1, 0, ""},
+        std::to_string(n * n) + " rows I J Cbar (I, J = 1.." + std::to_string(n) + ")",
+        "an empty file");
+  const auto found = std::count(seen.begin(), seen.end(), true);
+  if (found < n * n) {
+    const auto first = std::find(seen.begin(), seen.end(), false) - seen.begin();
+    throw core::InputError(core::SourceLocation{t.path, t.rows.back().line + 1, 0, ""},
+                           std::to_string(n * n) + " rows I J Cbar, one for every I, J = 1.." +
+                               std::to_string(n) + " as WAMIT writes them",
+                           std::to_string(found) + " (the file ends at line " +
+                               std::to_string(t.rows.back().line) +
+                               "; the first missing is I = " + std::to_string(first / n + 1) +
+                               ", J = " + std::to_string(first % n + 1) + ": a truncated file?)");
   }
   db.hydrostatics_file = t.path;
   db.hydrostatics = std::move(c);

@@ -103,7 +103,8 @@ void read_qtf(const Table& t, engine::hydro::QtfKind kind, engine::hydro::HydroD
         }
   if (bidirectional > 0)
     db.notes.push_back(t.path + ": " + std::to_string(bidirectional) +
-                       " rows with BETA_i != BETA_j (bidirectional) skipped");
+                       " rows with BETA_i != BETA_j (bidirectional, for crossing seas) not "
+                       "used: this version takes the unidirectional rows only");
   if (limit_rows > 0)
     db.notes.push_back(t.path + ": " + std::to_string(limit_rows) + " rows at PER <= 0 skipped");
   (kind == QtfKind::difference ? db.difference_qtf : db.sum_qtf) = std::move(qtf);

@@ -42,7 +42,20 @@ hydro::HydroDatabase read_wamit(const std::string& root, double ulen_m, double r
   }
   if (const auto t = wamit::read_table(root + ".12d"))
     wamit::read_qtf(*t, hydro::QtfKind::difference, db);
-  if (const auto t = wamit::read_table(root + ".12s")) wamit::read_qtf(*t, hydro::QtfKind::sum, db);
+  if (const auto t = wamit::read_table(root + ".12s")) {
+    wamit::read_qtf(*t, hydro::QtfKind::sum, db);
+    db.notes.push_back(root +
+                       ".12s (sum-frequency QTF) read but not used: this version has no "
+                       "sum-frequency loads (springing, ringing)");
+  }
+  // Files of the set that no reader uses yet: said so, not passed over in silence.
+  for (const char* ext : {".ss", ".ssexctn"}) {
+    std::error_code ec;
+    if (std::filesystem::exists(root + ext, ec))
+      db.notes.push_back(root + ext +
+                         " (state-space fit) not used: the radiation memory is the convolution "
+                         "of the retardation function from ROOT.1 (docs/theory.md section 9)");
+  }
   return db;
 }
 

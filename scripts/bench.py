@@ -9,7 +9,7 @@ import tempfile
 
 
 def run_profiled(fs, case, out):
-    r = subprocess.run([fs, "run", case, "-o", out, "--quiet", "--profile"],
+    r = subprocess.run([fs, "run", case, "-o", out, "--overwrite", "--quiet", "--profile"],
                        capture_output=True, text=True, check=True)
     return json.loads(r.stdout.strip().splitlines()[-1])
 

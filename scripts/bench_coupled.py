@@ -27,8 +27,8 @@ REPEATS = 3  # runs of each figure; the fastest is kept (the least disturbed)
 def run(fs, case, out, threads=1, cpus=None):
     env = dict(os.environ, OMP_NUM_THREADS=str(threads))
     pin = (lambda: os.sched_setaffinity(0, cpus)) if cpus else None
-    r = subprocess.run([fs, "run", case, "-o", out, "--quiet", "--profile"], capture_output=True,
-                       text=True, check=True, env=env, preexec_fn=pin)
+    r = subprocess.run([fs, "run", case, "-o", out, "--overwrite", "--quiet", "--profile"],
+                       capture_output=True, text=True, check=True, env=env, preexec_fn=pin)
     return json.loads(r.stdout.strip().splitlines()[-1])
 
 

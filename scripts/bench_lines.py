@@ -46,7 +46,7 @@ def run(fs, case, out):
     # one core, as issue 4's target and MoorDyn's figures are
     env = dict(os.environ, OMP_NUM_THREADS="1")
     pin = (lambda: os.sched_setaffinity(0, {CPU})) if CPU is not None else None
-    r = subprocess.run([fs, "run", case, "-o", out, "--quiet", "--profile"],
+    r = subprocess.run([fs, "run", case, "-o", out, "--overwrite", "--quiet", "--profile"],
                        capture_output=True, text=True, check=True, env=env, preexec_fn=pin)
     profile = json.loads(r.stdout.strip().splitlines()[-1])
     tensions = {}
@@ -96,7 +96,8 @@ def instructions(fs, case, out):
     env = dict(os.environ, OMP_NUM_THREADS="1")
     r = subprocess.run(["valgrind", "--tool=callgrind", "--callgrind-out-file=/dev/null",
                         "--toggle-collect=*run_time_domain*", fs, "run", case, "-o", out,
-                        "--quiet"], capture_output=True, text=True, check=True, env=env)
+                        "--overwrite", "--quiet"],
+                       capture_output=True, text=True, check=True, env=env)
     return int(re.search(r"Collected : (\d+)", r.stderr).group(1))
 
 

@@ -1,12 +1,15 @@
 #include "engine/analysis/run_case.hpp"
 
 #include <chrono>
+#include <sstream>
 
 #include "engine/analysis/decay.hpp"
 #include "engine/analysis/offset_test.hpp"
 #include "engine/analysis/recorder.hpp"
 #include "engine/analysis/time_domain.hpp"
+#include "engine/bodies/kinematics.hpp"
 #include "engine/build/build_system.hpp"
+#include "engine/lines/line_component.hpp"
 #include "engine/post/channels.hpp"
 #include "engine/post/decay.hpp"
 
@@ -52,6 +55,69 @@ core::Table decay_table(const std::vector<core::Dataset>& datasets, const model:
 
 }  // namespace
 
+// What in the lines' geometry at the start makes a static Newton fail, in words: an end above
+// the water (a line's weight in water and its drag hold below the surface only), or a line
+// at least as long as its horizontal span plus its height, which has no catenary touching
+// the floor and starts from a free-hanging shape through it, slack on the floor (docs/
+// theory.md section 6, "Limit").
+namespace {
+
+// Where a line's end is at the coordinates q: its point, carried by its body for a body end
+// (the turntable's bearing angle zero, as at the start).
+core::Vec3 end_position(const model::Case& c, const model::LineEnd& e, const core::VecX& q) {
+  if (e.kind != model::LineEndKind::body) return e.point_m;
+  for (std::size_t k = 0; k < c.bodies.size(); ++k) {
+    if (c.bodies[k].name != e.body) continue;
+    core::Vec3 p = e.point_m;
+    if (e.turret && c.bodies[k].turret) p += c.bodies[k].turret->point_m;
+    return bodies::point_position(bodies::make_pose(q.segment<6>(6 * static_cast<int>(k))), p);
+  }
+  return e.point_m;
+}
+
+}  // namespace
+
+std::string statics_hints(const model::Case& c, const build::System& sys) {
+  std::ostringstream h;
+  const core::VecX& q = sys.initial_q();
+  for (std::size_t i = 0; i < sys.lines().size() && i < c.lines.size(); ++i) {
+    const auto* line = sys.lines()[i];
+    const core::Vec3 a = end_position(c, c.lines[i].end_a, q),
+                     b = end_position(c, c.lines[i].end_b, q);
+    for (const auto& [name, p] : {std::pair{"end_a", a}, std::pair{"end_b", b}})
+      if (p.z() > 0.0)
+        h << "; line " << line->name() << ": " << name << " is " << p.z()
+          << " m above the water (a line is modelled submerged)";
+    double length = 0.0;
+    for (const auto& seg : c.lines[i].segments) length += seg.length_m;
+    const double span = (a - b).head<2>().norm(), height = std::abs(a.z() - b.z());
+    if (length >= span + height)
+      h << "; line " << line->name() << ": " << length << " m long, at least its horizontal span "
+        << span << " m plus its height " << height
+        << " m: it starts slack on the floor; start the bodies where it hangs, or shorten it";
+  }
+  return h.str();
+}
+
+StaticResult case_statics(const model::Case& c, const build::System& sys,
+                          const StaticOptions& options) {
+  try {
+    return solve_statics(sys, sys.initial_q(), options);
+  } catch (const core::NumericalError& e) {
+    const std::string hints = statics_hints(c, sys);
+    if (hints.empty()) throw;
+    throw core::NumericalError(e.time_s(), e.component(), e.detail() + "; hint:" + hints.substr(1));
+  }
+}
+
+StaticOptions static_options(const model::Analysis& analysis) {
+  StaticOptions o;
+  o.tolerance = std::min(1e-10, analysis.newton_tolerance);
+  o.solver = solver_kind(analysis.newton_solver);
+  o.max_iterations = std::max(kStaticIterations, analysis.newton_max_iterations);
+  return o;
+}
+
 RunOutcome run_case(const model::Case& c, const hydro::HydroLibrary& hydro, const std::string& id,
                     const RunOptions& options) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -60,10 +126,8 @@ RunOutcome run_case(const model::Case& c, const hydro::HydroLibrary& hydro, cons
   out.results.input_yaml = c.source_text;
 
   build::System sys = build::build_system(c, hydro);
-  StaticOptions sopt;
-  sopt.tolerance = std::min(1e-10, c.analysis.newton_tolerance);
-  sopt.solver = solver_kind(c.analysis.newton_solver);
-  out.statics = solve_statics(sys, sys.initial_q(), sopt);
+  const StaticOptions sopt = static_options(c.analysis);
+  out.statics = case_statics(c, sys, sopt);
   out.timing.statics_s = seconds_since(t0);
 
   Recorder recorder(sys);
@@ -81,7 +145,10 @@ RunOutcome run_case(const model::Case& c, const hydro::HydroLibrary& hydro, cons
     const core::VecX start = c.analysis.type == model::AnalysisType::decay
                                  ? decay_start_held(sys, c, out.statics.q, sopt).q
                                  : out.statics.q;
-    const auto td = run_time_domain(sys, c.analysis, start, recorder, options.progress);
+    const auto td =
+        run_time_domain(sys, c.analysis, start, recorder, options.progress,
+                        divergence_limit_m(c, start, static_cast<int>(sys.bodies().size())),
+                        options.stop_requested);
     out.timing.integration_s = seconds_since(t1);
     out.timing.steps = td.steps;
     out.timing.newton_iterations = td.newton_iterations;
@@ -95,6 +162,13 @@ RunOutcome run_case(const model::Case& c, const hydro::HydroLibrary& hydro, cons
     if (td.failure) {
       out.results.status = core::CaseStatus::failed;
       out.results.error = td.failure->what();
+      out.interrupted = td.interrupted;
+      if (td.interrupted) {
+        std::ostringstream e;
+        e << "interrupted at t = " << td.failure->time_s() << " s (a signal): the results up to "
+          << "then are kept";
+        out.results.error = e.str();
+      }
     }
   }
   const auto t2 = std::chrono::steady_clock::now();

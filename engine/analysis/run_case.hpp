@@ -3,6 +3,7 @@
 // analysis the case asks for, and gathers the results with their statistics and spectra.
 
 #include <functional>
+#include <string>
 #include <vector>
 
 #include "engine/analysis/statics.hpp"
@@ -14,6 +15,9 @@ namespace floatsweep::engine::analysis {
 
 struct RunOptions {
   std::function<void(double t_s, double t_end_s)> progress;  ///< may be empty
+  /// Asked after every time step; true stops the run there, its results kept and marked
+  /// failed with the error "interrupted" (a SIGINT or SIGTERM to `floatsweep run`).
+  std::function<bool()> stop_requested;
 };
 
 /// Timing of a run, for --profile and the benchmark (s of wall time).
@@ -35,9 +39,31 @@ struct RunTiming {
 
 struct RunOutcome {
   core::CaseResults results;  ///< status failed with the error when the analysis failed
+  bool interrupted = false;   ///< stopped by RunOptions::stop_requested
   StaticResult statics;
   RunTiming timing;
 };
+
+/// The statics' settings from the case's analysis.newton keys (docs/usage.md): the tighter of
+/// its tolerance and 1e-10, its solver, and the larger of its max_iterations and
+/// kStaticIterations. reuse_tangent and refresh are the time steps' only: the statics always
+/// factorise the exact tangent.
+StaticOptions static_options(const model::Analysis& analysis);
+
+/// The statics' iteration limit unless analysis.newton.max_iterations asks for more: a
+/// damped Newton from far (a 56 m drift) takes tens of steps where a time step takes a few.
+inline constexpr int kStaticIterations = 200;
+
+/// What in the lines' starting geometry may make the statics fail, as "; line NAME: ..."
+/// phrases (empty: nothing): an end above the water, a line at least as long as its
+/// horizontal span plus its height (slack on the floor).
+std::string statics_hints(const model::Case& c, const build::System& sys);
+
+/// The static equilibrium of a case from sys.initial_q(); a failure (core::NumericalError)
+/// carries hints about the lines whose geometry may have caused it (an end above the water,
+/// far more line than its span needs).
+StaticResult case_statics(const model::Case& c, const build::System& sys,
+                          const StaticOptions& options);
 
 /// `hydro`: the case's WAMIT data sets (io/hydro_library.hpp reads them). `id`: the case id
 /// the results carry. Throws core::InputError for input the engine refuses and

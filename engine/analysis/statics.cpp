@@ -18,6 +18,8 @@ namespace {
 // A row of K smaller than this fraction of the largest diagonal of its kind carries no
 // restoring at all (exact zeros in practice).
 constexpr double kNeutralRow = 1e-14;
+// A diagonal entry of K below -this fraction of the largest is negative beyond round-off.
+constexpr double kNegativeStiffness = 1e-9;
 // The smallest damping factor of a Newton step before the search gives up.
 constexpr double kSmallestStep = 1e-8;
 // A Newton correction this small against every coordinate's size (System::magnitudes: 1 m
@@ -113,6 +115,28 @@ void hold_neutral(const build::System& sys, const system::Assembly& a, double to
     }
     held[static_cast<std::size_t>(i)] = true;
     neutral.push_back(sys.dof_name(i));
+  }
+}
+
+// An equilibrium is stable only if the stiffness is positive definite, so only if every
+// diagonal entry is positive. The body rows' diagonal here holds the line nodes fixed; with
+// them free it is smaller still (the Schur complement subtracts a positive term), so a
+// negative entry means a coordinate that nothing holds against its own negative restoring
+// (a negative hydrostatic heave stiffness): it would run away from the first disturbance.
+void check_stable(const build::System& sys, const solve::ArrowMatrix& k,
+                  const std::vector<bool>& held) {
+  const int nb = k.body_size();
+  if (nb == 0) return;
+  const double scale = k.body.diagonal().cwiseAbs().maxCoeff();
+  for (int i = 0; i < nb; ++i) {
+    if (held[static_cast<std::size_t>(i)]) continue;
+    const double kii = k.body(i, i);
+    if (!(kii < -kNegativeStiffness * scale)) continue;
+    std::ostringstream d;
+    d << "static equilibrium: unstable, the stiffness of this coordinate is negative (" << kii
+      << " N/m or N m/rad) and nothing else holds it (a negative hydrostatic "
+         "restoring? docs/theory.md section 6)";
+    throw core::NumericalError(0.0, sys.dof_name(i), d.str());
   }
 }
 
@@ -285,6 +309,7 @@ StaticResult solve_statics(const build::System& sys, const core::VecX& q_start,
   for (int it = 0; it < options.max_iterations; ++it) {
     out.history.push_back(e.residual);
     if (e.residual <= options.tolerance || at_round_off(e.assembly, q, held, options.tolerance)) {
+      check_stable(sys, e.assembly.K, held);
       out.q = q;
       out.iterations = it;
       out.scaled_residual = e.residual;

@@ -2,7 +2,9 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
+#include <sstream>
 
 #include "engine/analysis/decay.hpp"
 #include "engine/lines/line_component.hpp"
@@ -22,9 +24,38 @@ solve::SolverKind solver_kind(model::NewtonSolver s) {
   }
 }
 
+namespace {
+
+// A body translation farther than `limit_m` from the start: the system is unbounded.
+void check_bounded(const build::System& sys, const core::VecX& q_start, const core::VecX& q,
+                   double limit_m, double t_s) {
+  const int bodies = static_cast<int>(sys.bodies().size());
+  for (int b = 0; b < bodies; ++b)
+    for (int k = 6 * b; k < 6 * b + 3; ++k) {
+      const double moved = std::abs(q(k) - q_start(k));
+      if (moved <= limit_m) continue;
+      std::ostringstream d;
+      d << "the system is unbounded: the body moved " << moved << " m from its start, beyond "
+        << limit_m << " m (" << kDivergenceFactor
+        << " times the water depth or the system's size); look for a negative stiffness or "
+           "damping, or an unstable coupling (docs/theory.md section 7)";
+      throw core::NumericalError(t_s, sys.dof_name(k), d.str());
+    }
+}
+
+}  // namespace
+
+double divergence_limit_m(const model::Case& c, const core::VecX& q_start, int body_count) {
+  double size = std::max(1.0, c.environment.water_depth_m);
+  for (int k = 0; k < 6 * body_count; ++k)
+    if (k % 6 < 3) size = std::max(size, std::abs(q_start(k)));
+  return kDivergenceFactor * size;
+}
+
 TimeDomainResult run_time_domain(build::System& sys, const model::Analysis& analysis,
                                  const core::VecX& q_start, Recorder& recorder,
-                                 const Progress& progress) {
+                                 const Progress& progress, double divergence_limit_m,
+                                 const StopRequested& stop) {
   TimeDomainResult out;
   const double h = analysis.time_step_s;
   const long n_steps = std::lround(analysis.duration_s / h);
@@ -67,8 +98,13 @@ TimeDomainResult run_time_domain(build::System& sys, const model::Analysis& anal
       stepper.step(s, h);
       s.t_s = static_cast<double>(n) * h;  // no drift of the clock over millions of steps
       ++out.steps;
+      if (divergence_limit_m > 0.0) check_bounded(sys, q_start, s.q, divergence_limit_m, s.t_s);
       if (n % every == 0) recorder.record(s.t_s, s.q, s.v);
       if (progress && n % 256 == 0) progress(s.t_s, analysis.duration_s);
+      if (stop && n < n_steps && stop()) {
+        out.interrupted = true;
+        throw core::NumericalError(s.t_s, "the run", "interrupted by a signal");
+      }
     }
   } catch (const core::NumericalError& e) {
     out.failure = e;

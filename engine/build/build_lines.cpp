@@ -1,8 +1,11 @@
 #include <algorithm>
+#include <iomanip>
+#include <sstream>
 #include <stdexcept>
 
 #include "engine/bodies/kinematics.hpp"
 #include "engine/build/build_parts.hpp"
+#include "engine/core/errors.hpp"
 #include "engine/lines/line_component.hpp"
 
 namespace floatsweep::engine::build::detail {
@@ -14,6 +17,32 @@ const model::LineType& line_type(const model::Case& c, const std::string& name) 
   // io/case_reader_lines.cpp refuses a segment of an unknown type
   if (t == c.line_types.end()) throw std::invalid_argument("build_system: no line type " + name);
   return *t;
+}
+
+std::string metres(double m) {
+  std::ostringstream out;
+  out << std::setprecision(6) << m << " m";
+  return out.str();
+}
+
+// Ends on a body: at the bodies' initial positions the line must reach them without
+// breaking (io/case_reader_lines.cpp checks two fixed ends already), or no static Newton can.
+void check_reach(const model::Case& c, const model::Line& line, const core::Vec3& a,
+                 const core::Vec3& b) {
+  if (line.end_a.kind != model::LineEndKind::body && line.end_b.kind != model::LineEndKind::body)
+    return;
+  const double d = (a - b).norm();
+  bool all_mbl = true;
+  const double reach = model::line_reach_m(line, c.line_types, &all_mbl);
+  if (reach >= d * (1.0 - 1e-9)) return;
+  double length = 0.0;
+  for (const auto& s : line.segments) length += s.length_m;
+  throw core::InputError(
+      line.segments_where,
+      "a line that reaches its ends, " + metres(d) +
+          " apart at the bodies' initial positions, without breaking (it reaches " + metres(reach) +
+          " at " + (all_mbl ? "its MBL" : "MBL, or 10 % strain where no mbl is given") + ")",
+      metres(length) + ", " + metres(d - reach) + " too short");
 }
 
 }  // namespace
@@ -65,6 +94,7 @@ void add_line(const model::Case& c, const model::Line& line, const BodyOffsets& 
   };
   core::Vec3 start_a, start_b;
   lines::LineEndTarget a = end(line.end_a, start_a), b = end(line.end_b, start_b);
+  check_reach(c, line, start_a, start_b);
   auto comp =
       std::make_unique<lines::LineComponent>(line.name, std::move(segments), floor, std::move(a),
                                              std::move(b), sys.size(), start_a, start_b);

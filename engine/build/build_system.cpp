@@ -2,11 +2,13 @@
 
 #include "engine/bodies/added_mass_coupling.hpp"
 #include "engine/build/build_parts.hpp"
+#include "engine/build/memory_estimate.hpp"
 #include "engine/hydro/hull_loads.hpp"
 
 namespace floatsweep::engine::build {
 
 System build_system(const model::Case& c, const hydro::HydroLibrary& hydro) {
+  check_memory(c);  // before the first allocation that grows with the case
   System sys;
   const double duration = model::has_time(c.analysis) ? c.analysis.duration_s : 0.0;
   detail::BodyOffsets offset_of;

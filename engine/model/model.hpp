@@ -42,6 +42,7 @@ struct Waves {
   double omega_min_rad_s = 0.0;  ///< discretisation range
   double omega_max_rad_s = 0.0;
   int components = 0;
+  core::SourceLocation components_where;  ///< the `components` key (or the waves' mapping)
   std::uint64_t seed = 1;
   double height_m = 0.0;  ///< regular waves: crest-to-trough height
   double period_s = 0.0;  ///< regular waves: period
@@ -93,6 +94,7 @@ struct HydroSet {
   double length_scale_m = 1.0;  ///< WAMIT ULEN
   double memory_s = 60.0;       ///< radiation memory kept in the convolution (extension key)
   core::SourceLocation where;
+  core::SourceLocation wamit_where;  ///< the `wamit` key, for a data set that is not there
 };
 
 // ---------------------------------------------------------------- bodies
@@ -235,6 +237,7 @@ struct Segment {
   double length_m = 0.0;
   int elements = 0;
   core::SourceLocation where;
+  core::SourceLocation elements_where;  ///< the `elements` key
 };
 
 /// A point mass, clump weight or buoyancy module at a line node.
@@ -258,7 +261,30 @@ struct Line {
   bool output_shape = false;      ///< record every node's position at each output step
   std::vector<NodeAttachment> attachments;
   core::SourceLocation where;
+  core::SourceLocation segments_where;  ///< the `segments` list
 };
+
+/// Strain a line type without an MBL may take between its ends (-): well past any working
+/// strain of chain, wire or polyester (a few per cent), below rubber.
+inline constexpr double kMaxStrainWithoutMbl = 0.10;
+
+/// How far a line reaches without breaking (m): each segment stretched to MBL / EA, or to
+/// kMaxStrainWithoutMbl where its type gives no MBL. `types` holds every segment's type.
+inline double line_reach_m(const Line& line, const std::vector<LineType>& types,
+                           bool* all_mbl = nullptr) {
+  double reach_m = 0.0;
+  bool every = true;
+  for (const auto& seg : line.segments)
+    for (const auto& type : types)
+      if (type.name == seg.type) {
+        every = every && type.mbl_n.has_value();
+        reach_m +=
+            seg.length_m * (1.0 + (type.mbl_n ? *type.mbl_n / type.ea_n : kMaxStrainWithoutMbl));
+        break;
+      }
+  if (all_mbl) *all_mbl = every;
+  return reach_m;
+}
 
 // ---------------------------------------------------------------- connections
 struct ConnectionEnd {
@@ -323,6 +349,7 @@ struct Analysis {
   bool newton_refresh_per_line = true;  ///< refresh only the slow lines' tangents (ditto)
   NewtonSolver newton_solver = NewtonSolver::arrow;
   core::SourceLocation where;
+  core::SourceLocation duration_where;  ///< the `duration` key (decay, dynamic)
 };
 
 /// Whether the analysis integrates in time (decay, dynamic) or is static (statics, offset).

@@ -7,6 +7,7 @@
 #include <cctype>
 #include <charconv>
 #include <filesystem>
+#include <fstream>
 #include <limits>
 #include <map>
 #include <set>
@@ -319,6 +320,17 @@ CampaignSpec read_campaign(const std::string& path) {
   const std::string text = read_text_file(path);
   const std::string dir = std::filesystem::path(path).parent_path().string();
   return parse_campaign(text, path, dir.empty() ? "." : dir);
+}
+
+bool is_campaign_file(const std::string& path) {
+  std::ifstream in(path);
+  std::string line;
+  while (std::getline(in, line))
+    if (line.rfind("floatsweep_campaign", 0) == 0) {
+      const auto rest = line.find_first_not_of(" \t", 19);
+      if (rest != std::string::npos && line[rest] == ':') return true;
+    }
+  return false;
 }
 
 }  // namespace floatsweep::scheduler

@@ -71,4 +71,9 @@ CampaignSpec read_campaign(const std::string& path);
 CampaignSpec parse_campaign(const std::string& text, const std::string& file_label,
                             const std::string& base_dir);
 
+/// Whether PATH is a campaign file: a line that starts with the top key
+/// `floatsweep_campaign:`. Looked for in the text, not with a YAML parser: campaign files may
+/// write key paths with brackets in flow style, which only the campaign reader accepts.
+bool is_campaign_file(const std::string& path);
+
 }  // namespace floatsweep::scheduler

@@ -23,8 +23,8 @@ struct CaseSpec {
   /// a comment naming the campaign, case and values. Relative paths in it resolve against
   /// CampaignSpec::base_dir.
   std::string yaml;
-  /// case_seed(campaign name, id). Not written into the case: the executor decides where
-  /// it goes; the case's own seeds change only when a parameter sets them.
+  /// case_seed(campaign name, id). Not applied: nothing writes it into the case, whose seeds
+  /// change only when a parameter sets them (docs/campaigns.md, "Per-case seeds").
   std::uint64_t seed = 0;
   /// The product of the probabilities of its values over the parameters that give them
   /// (CampaignParameter::probability); NaN when none does. Not normalised.

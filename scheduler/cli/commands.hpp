@@ -10,7 +10,8 @@ struct RunArgs {
   std::string case_path;
   std::string output_path;
   bool quiet = false;
-  bool profile = false;  ///< print a JSON line of timings and memory on stdout
+  bool profile = false;    ///< print a JSON line of timings and memory on stdout
+  bool overwrite = false;  ///< replace an earlier run's results file at output_path
 };
 
 /// `floatsweep campaign` (docs/campaigns.md, "Running a campaign").

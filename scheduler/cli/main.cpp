@@ -23,6 +23,8 @@ int main(int argc, char** argv) {
   auto* run_cmd = app.add_subcommand("run", "Run one analysis (static, decay or dynamic)");
   run_cmd->add_option("case", run.case_path, "Case file (YAML)")->required();
   run_cmd->add_option("-o,--output", run.output_path, "Results file (HDF5)")->required();
+  run_cmd->add_flag("--overwrite", run.overwrite,
+                    "Replace an earlier run's results file at -o (nothing else is replaced)");
   run_cmd->add_flag("--quiet", run.quiet, "No progress on stderr");
   run_cmd->add_flag("--profile", run.profile, "Print timings and peak memory as JSON");
 

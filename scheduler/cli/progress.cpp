@@ -23,7 +23,8 @@ void ProgressMeter::update(double t_s, double t_end_s) {
   const double elapsed = std::chrono::duration<double>(now - start_).count();
   const double since = std::chrono::duration<double>(now - last_).count();
   const bool done = t_s >= t_end_s;
-  if (elapsed < 2.0 || (since < (tty_ ? 0.5 : 5.0) && !(done && printed_))) return;
+  // the first line after kFirstLineS, then one per interval, and the last when done
+  if (elapsed < kFirstLineS || (printed_ && since < (tty_ ? 0.5 : 5.0) && !done)) return;
   last_ = now;
   printed_ = true;
   const double rtf = elapsed > 0.0 ? t_s / elapsed : 0.0;

@@ -8,6 +8,9 @@
 
 namespace floatsweep::scheduler::cli {
 
+/// Wall time (s) before the first progress line, on a terminal or in a log alike.
+inline constexpr double kFirstLineS = 2.0;
+
 class ProgressMeter {
  public:
   explicit ProgressMeter(std::string label, bool quiet);

@@ -3,6 +3,7 @@
 #include <iostream>
 #include <numbers>
 
+#include "engine/analysis/run_case.hpp"
 #include "engine/analysis/statics.hpp"
 #include "engine/bodies/turret_component.hpp"
 #include "engine/build/build_system.hpp"
@@ -36,7 +37,8 @@ core::Vec6 position_in_degrees(const core::VecX& q, int offset) {
 int static_command(const std::string& case_path, bool json) {
   const model::Case c = io::read_case(case_path);
   const engine::build::System sys = engine::build::build_system(c, io::load_hydro(c));
-  const auto result = engine::analysis::solve_statics(sys, sys.initial_q());
+  const auto result =
+      engine::analysis::case_statics(c, sys, engine::analysis::static_options(c.analysis));
   const core::VecX zero = core::VecX::Zero(sys.size());
   if (json) {
     io::JsonWriter j;

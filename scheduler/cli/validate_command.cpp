@@ -1,4 +1,3 @@
-#include <fstream>
 #include <iostream>
 #include <string>
 
@@ -12,20 +11,6 @@
 
 namespace floatsweep::scheduler::cli {
 namespace {
-
-// A campaign file says so in its top key. Looked for in the text, not with a YAML parser:
-// campaign files may write key paths with brackets in flow style, which only the campaign
-// reader accepts.
-bool is_campaign_file(const std::string& path) {
-  std::ifstream in(path);
-  std::string line;
-  while (std::getline(in, line))
-    if (line.rfind("floatsweep_campaign", 0) == 0) {
-      const auto rest = line.find_first_not_of(" \t", 19);
-      if (rest != std::string::npos && line[rest] == ':') return true;
-    }
-  return false;
-}
 
 const char* design_name(CampaignDesign d) {
   switch (d) {

@@ -9,6 +9,7 @@
 #include <complex>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <numbers>
 #include <sstream>
 #include <string>
@@ -177,6 +178,7 @@ TEST(WamitSynthetic, RadiationInterpolationIsLinearInOmegaAndClamped) {
 }
 
 // Headings -90, 0, 90, 180: the closing gap 180 -> 270 equals the step, so they wrap.
+// Every mode at every (PER, BETA), as WAMIT writes them; rows out of WAMIT's order.
 const char* const kExcitation =
     " WAMIT Numeric Output -- synthetic\n"
     "  10.0  -90.0  1  0 0  1.0  0.5\n"
@@ -184,10 +186,17 @@ const char* const kExcitation =
     "  10.0   90.0  1  0 0  3.0  0.5\n"
     "  10.0  180.0  1  0 0  5.0  0.5\n"
     "  10.0    0.0  5  0 0  1.0 -1.0\n"
+    "  10.0  -90.0  5  0 0  0.0  0.0\n"
+    "  10.0   90.0  5  0 0  0.0  0.0\n"
+    "  10.0  180.0  5  0 0  0.0  0.0\n"
     "   5.0  -90.0  1  0 0  2.0  1.0\n"
+    "   5.0  -90.0  5  0 0  0.0  0.0\n"
     "   5.0    0.0  1  0 0  4.0  1.0\n"
+    "   5.0    0.0  5  0 0  0.0  0.0\n"
     "   5.0   90.0  1  0 0  6.0  1.0\n"
-    "   5.0  180.0  1  0 0 10.0  1.0\n";
+    "   5.0   90.0  5  0 0  0.0  0.0\n"
+    "   5.0  180.0  1  0 0 10.0  1.0\n"
+    "   5.0  180.0  5  0 0  0.0  0.0\n";
 
 TEST(WamitSynthetic, ExcitationFactorsAndHeadingWrapAround) {
   const TempDir tmp;
@@ -202,7 +211,7 @@ TEST(WamitSynthetic, ExcitationFactorsAndHeadingWrapAround) {
   const double f = kRho * kG * 4.0;  // rho g L^2 for forces
   EXPECT_EQ(ex.x[0][1](0), std::complex<double>(2.0 * f, 0.5 * f));
   EXPECT_EQ(ex.x[0][1](4), std::complex<double>(2.0 * f, -2.0 * f));  // L^3 for moments
-  EXPECT_EQ(ex.x[0][0](4), std::complex<double>(0.0, 0.0));           // omitted: zero
+  EXPECT_EQ(ex.x[0][0](4), std::complex<double>(0.0, 0.0));
   const auto x = [&](double w, double beta) {
     return hydro::interpolate_excitation(ex, w, beta).x(0) / f;
   };
@@ -230,12 +239,75 @@ TEST(WamitSynthetic, HeadingOutsideANonSpanningSetIsAnInputError) {
   EXPECT_EQ(e.found(), "60 deg");
 }
 
+/// A one-body .hst as WAMIT writes it, every (I, J) on a row: `given` ("I J" -> Cbar), the
+/// rest 0; the first `rows` rows only (a truncated file) when rows >= 0.
+std::string full_hst(const std::map<std::string, std::string>& given, int rows = -1) {
+  std::string text = " WAMIT -- Force Output File\n";
+  int written = 0;
+  for (int i = 1; i <= 6; ++i)
+    for (int j = 1; j <= 6; ++j) {
+      if (rows >= 0 && written == rows) return text;
+      const std::string key = std::to_string(i) + " " + std::to_string(j);
+      const auto it = given.find(key);
+      text += " " + key + " " + (it == given.end() ? "0.0" : it->second) + "\n";
+      ++written;
+    }
+  return text;
+}
+
+TEST(WamitSynthetic, EmptyHstIsAnInputErrorAtLineOne) {
+  const TempDir tmp;
+  write_file(tmp.path / "s.1", kRadiation);
+  write_file(tmp.path / "s.hst", "");
+  const InputError e =
+      expect_input_error([&] { read_wamit((tmp.path / "s").string(), 1, kRho, kG); });
+  EXPECT_EQ(e.where().file, (tmp.path / "s.hst").string());
+  EXPECT_EQ(e.where().line, 1);
+  EXPECT_EQ(e.found(), "an empty file");
+  EXPECT_NE(e.expected().find("36 rows"), std::string::npos) << e.expected();
+}
+
+TEST(WamitSynthetic, TruncatedHstNamesItsEndAndTheFirstMissingPair) {
+  const TempDir tmp;
+  write_file(tmp.path / "s.1", kRadiation);
+  write_file(tmp.path / "s.hst", full_hst({{"3 3", "1.5"}}, 20));  // 20 of 36 rows
+  const InputError e =
+      expect_input_error([&] { read_wamit((tmp.path / "s").string(), 1, kRho, kG); });
+  EXPECT_EQ(e.where().file, (tmp.path / "s.hst").string());
+  EXPECT_EQ(e.where().line, 22);  // header + 20 rows, then the end
+  // row 21 would be I = 4, J = 3 (six J per I)
+  EXPECT_NE(e.found().find("20 ("), std::string::npos) << e.found();
+  EXPECT_NE(e.found().find("I = 4, J = 3"), std::string::npos) << e.found();
+}
+
+TEST(WamitSynthetic, TruncatedExcitationNamesTheMissingModesOrHeading) {
+  const TempDir tmp;
+  write_file(tmp.path / "s.1", kRadiation);
+  // the last (PER, BETA) cut short: mode 5 missing at 5 s, 180 deg (line 10)
+  std::string text = kExcitation;
+  text = text.substr(0, text.rfind("   5.0  180.0  5"));
+  write_file(tmp.path / "s.3", text);
+  const InputError e =
+      expect_input_error([&] { read_wamit((tmp.path / "s").string(), 1, kRho, kG); });
+  EXPECT_EQ(e.where().file, (tmp.path / "s.3").string());
+  EXPECT_EQ(e.where().line, 16);
+  EXPECT_NE(e.found().find("no I = 5 at PER = 5 s, BETA = 180 deg"), std::string::npos)
+      << e.found();
+  // cut at a heading: 5 s has no 180 deg at all; the error is at that period's last row
+  text = text.substr(0, text.rfind("   5.0  180.0  1"));
+  write_file(tmp.path / "s.3", text);
+  const InputError h =
+      expect_input_error([&] { read_wamit((tmp.path / "s").string(), 1, kRho, kG); });
+  EXPECT_EQ(h.where().line, 15);
+  EXPECT_NE(h.found().find("none at PER = 5 s, BETA = 180 deg"), std::string::npos) << h.found();
+}
+
 TEST(WamitSynthetic, HydrostaticsPowers) {
   const TempDir tmp;
   const fs::path& dir = tmp.path;
   write_file(dir / "s.1", kRadiation);
   write_file(dir / "s.hst",
-             " WAMIT -- Force Output File\n 3 3 1.5\n 3 5 0.25\n 4 4 -1.0\n 5 5 2.0\n");
+             full_hst({{"3 3", "1.5"}, {"3 5", "0.25"}, {"4 4", "-1.0"}, {"5 5", "2.0"}}));
   const auto db = read_wamit((dir / "s").string(), kUlen, kRho, kG);
   ASSERT_TRUE(db.hydrostatics);
   const auto& c = *db.hydrostatics;
