@@ -39,7 +39,7 @@ void check_reach(const model::Case& c, const model::Line& line, const core::Vec3
   for (const auto& s : line.segments) length += s.length_m;
   throw core::InputError(
       line.segments_where,
-      "a line that reaches its ends, " + metres(d) +
+      "line " + line.name + " to reach its ends, " + metres(d) +
           " apart at the bodies' initial positions, without breaking (it reaches " + metres(reach) +
           " at " + (all_mbl ? "its MBL" : "MBL, or 10 % strain where no mbl is given") + ")",
       metres(length) + ", " + metres(d - reach) + " too short");

@@ -1,7 +1,8 @@
-# expect: too short
-# at: 17
+# expect: 205.035 m too short
+# at: 18
 # key: lines[0].segments
-# a line 300 m long from an anchor 500 m from its body's fairlead
+# a line 300 m long (303 m at its MBL) from an anchor sqrt(500^2 + 90^2) = 508.035 m from
+# its body's fairlead: 205.035 m too short
 floatsweep: 1
 name: bad-input
 environment: {water_depth: 100}
