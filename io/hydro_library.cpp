@@ -43,9 +43,17 @@ engine::hydro::HydroLibrary load_hydro(const model::Case& c) {
       throw core::InputError(set.wamit_where,
                              "the root of a WAMIT data set (at least ROOT.1 must exist)",
                              "no file " + set.wamit_path + ".1");
-    out[set.name] = std::make_shared<const engine::hydro::HydroDatabase>(
-        read_wamit(set.wamit_path, set.length_scale_m, c.environment.water_density_kg_m3,
-                   c.environment.gravity_m_s2));
+    try {
+      out[set.name] = std::make_shared<const engine::hydro::HydroDatabase>(
+          read_wamit(set.wamit_path, set.length_scale_m, c.environment.water_density_kg_m3,
+                     c.environment.gravity_m_s2));
+    } catch (const core::InputError& e) {
+      // located in the WAMIT file; the key is the case's that named it (as for a CSV)
+      core::SourceLocation at = e.where();
+      at.key_path = set.wamit_where.key_path +
+                    (at.key_path.empty() ? std::string() : ", field " + at.key_path);
+      throw core::InputError(at, e.expected(), e.found());
+    }
   }
   check_bodies(c, out);
   return out;

@@ -1,5 +1,6 @@
 # expect: expected valid YAML
-# at: 15
+# at: 16
+# key: none (a syntax error: the parser knows no key yet)
 # an unclosed flow list
 floatsweep: 1
 name: bad-input

@@ -1,5 +1,6 @@
 # expect: found an empty file
 # at: empty_hst.hst:1
+# key: hydro[0].wamit
 # an empty .hst beside a valid .1
 floatsweep: 1
 name: bad-input

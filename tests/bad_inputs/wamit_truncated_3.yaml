@@ -1,5 +1,6 @@
 # expect: no I = 4, 5, 6 at PER = 5 s, BETA = 90 deg
 # at: truncated_3.3:22
+# key: hydro[0].wamit
 # a .3 cut three rows short of its end
 floatsweep: 1
 name: bad-input

@@ -1,5 +1,6 @@
 # expect: first missing is I = 4, J = 3
 # at: truncated_hst.hst:22
+# key: hydro[0].wamit
 # a .hst cut after 20 of its 36 rows
 floatsweep: 1
 name: bad-input

@@ -8,7 +8,8 @@ they name sit beside them), whose first lines are
     # expect: <a substring of the error message>
     # at: <line>            (or  # at: <file>:<line>  when the error is in a CSV or WAMIT
                              file it names)
-    # key: <key path>       (optional: the key path the message must name)
+    # key: <key path>       (the key path the message must name; without it the message
+                             must name some key path; `none` for a YAML syntax error)
 runs `floatsweep validate FILE` and then, for a case file, `floatsweep run FILE -o
 TMP/out.h5 --overwrite` with TMP/out.h5 an earlier run's results; for a campaign file
 `floatsweep campaign FILE -o TMP/new.h5`. Each must exit with 2, print a line
@@ -53,6 +54,19 @@ def is_campaign(path):
         return any(line.startswith("floatsweep_campaign") for line in f)
 
 
+def names_key(line, where, key):
+    """Whether the error line names the key: `key` itself, or any key path right after the
+    location (`FILE:LINE[:COL]: KEY: expected ...`) when no key is given; `none`: no key."""
+    key = key.split()[0] if key else None  # words after the key are a comment
+    if key == "none":
+        return True
+    if key:
+        return key in line
+    m = where.search(line)
+    rest = line[m.end():] if m else ""
+    return re.match(r"(:\d+)?: [A-Za-z_][^ :]*(, field [^ :]+)?: expected", rest) is not None
+
+
 def digest(path):
     with open(path, "rb") as f:
         return hashlib.sha256(f.read()).hexdigest()
@@ -84,7 +98,8 @@ def check_run(binary, args, expect, where, key, out_dir, earlier):
     error_lines = [l for l in proc.stderr.splitlines() if l.startswith("floatsweep: error: ")]
     if not error_lines:
         problems.append(f"{label}: no 'floatsweep: error: ' line on stderr")
-    elif not any(where.search(l) and expect in l and (not key or key in l) for l in error_lines):
+    elif not any(where.search(l) and expect in l and names_key(l, where, key)
+                 for l in error_lines):
         problems.append(f"{label}: wanted {where.pattern!r}, {expect!r} and key {key!r} in one "
                         "error line")
     if problems:
