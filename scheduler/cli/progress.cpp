@@ -22,7 +22,8 @@ double PacedLine::due(bool finished) {
   const auto now = std::chrono::steady_clock::now();
   const double elapsed = std::chrono::duration<double>(now - start_).count();
   const double since = std::chrono::duration<double>(now - last_).count();
-  if (elapsed < 2.0 || (since < (tty_ ? 0.5 : 5.0) && !(finished && printed_))) return -1.0;
+  // the first line after kFirstLineS, then one per interval, and the last when finished
+  if (elapsed < kFirstLineS || (printed_ && since < (tty_ ? 0.5 : 5.0) && !finished)) return -1.0;
   last_ = now;
   printed_ = true;
   return elapsed;

@@ -8,6 +8,9 @@
 
 namespace floatsweep::scheduler::cli {
 
+/// Wall time (s) before the first progress line, on a terminal or in a log alike.
+inline constexpr double kFirstLineS = 2.0;
+
 /// The pacing both meters share: whether a line is due now, and the line's start and end.
 class PacedLine {
  protected:

@@ -1,6 +1,7 @@
-# expect: expected valid YAML
-# at: 15
-# an unclosed flow list
+# expect: 2O
+# at: not_a_number.csv:3
+# key: bodies[1].loads[0].time_series
+# a load time series with a letter O for a zero
 floatsweep: 1
 name: bad-input
 environment:
@@ -11,7 +12,9 @@ bodies:
     radii_of_gyration: [10, 20, 20]
   - name: shuttle
     mass: 5.0e5
-    radii_of_gyration: [5, 10, 10
+    radii_of_gyration: [5, 10, 10]
+    loads:
+      - {time_series: not_a_number.csv}
 line_types:
   - {name: chain, diameter: 0.1, mass_per_length: 100, ea: 1.0e8}
 lines:
