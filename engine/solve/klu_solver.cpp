@@ -20,13 +20,12 @@ struct KluSolver::Handles {
   klu_numeric* numeric = nullptr;
 };
 
-KluSolver::KluSolver() : h_(new Handles) {
+KluSolver::KluSolver() : h_(std::make_unique<Handles>()) {
   klu_defaults(&h_->common);
 }
 
 KluSolver::~KluSolver() {
   release();
-  delete h_;
 }
 
 void KluSolver::release_numeric() {

@@ -6,6 +6,7 @@
 // the arrow solver is measured against a general sparse LU at its fastest.
 
 #include <Eigen/SparseCore>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -36,7 +37,7 @@ class KluSolver {
   SparseForm form_;                                 ///< the factorised matrix
   std::vector<int> pattern_outer_, pattern_inner_;  ///< the pattern symbolic_ was made for
   struct Handles;
-  Handles* h_;
+  std::unique_ptr<Handles> h_;  ///< KLU's common, symbolic and numeric objects
 };
 
 }  // namespace floatsweep::engine::solve
